@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(staralgo VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- options ---------------------------------------------------------------------------------
+option(STARALGO_WITH_TBB "Use oneTBB for the parallel search backend" ON)
+option(STARALGO_WITH_MIMALLOC "Take arena blocks from mimalloc heaps" ON)
+option(STARALGO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STARALGO_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(STARALGO_BUILD_CLI "Build the staralgo command-line tool" ON)
+set(STARALGO_PGO "" CACHE STRING "PGO mode: '' (off), 'generate' or 'use'")
+set(STARALGO_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-data" CACHE PATH "Where PGO profiles are written/read")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(StaralgoWarnings)
+include(StaralgoPgo)
+
+# ---- third-party (Debian packages) -----------------------------------------------------------
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+if(STARALGO_WITH_TBB)
+  find_package(TBB REQUIRED)
+endif()
+if(STARALGO_WITH_MIMALLOC)
+  find_package(mimalloc REQUIRED)
+endif()
+
+# ---- layering check: a lower layer never includes a higher one --------------------------------
+# Runs on every build, before any library compiles: an upward include fails the build.
+add_custom_target(staralgo_check_layers ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckLayers.cmake
+  COMMENT "Checking that no layer includes a higher layer"
+  VERBATIM)
+
+add_subdirectory(src)
+
+if(STARALGO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STARALGO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,115 @@
+// ForwardModel: the rules of the abstract game "considering durations" — which actions a group
+// may take, what issuing them does, and how time advances to the next decision point while
+// fights play out.
+//
+// Rules (reference sections 2-4, with the fixes listed in docs/model.md):
+//  * A group is ready when its end frame <= now. Move/Retreat end on arrival (distance / top
+//    speed; ground path, or straight line for flyers); Idle after `idle_frames`; Attack when the
+//    combat model predicts the fight decided (at most `max_attack_frames`); buildings never.
+//  * Contact => combat: wherever both players have groups present and one can hurt the other,
+//    the fight progresses with every time step, whatever the orders. A group that leaves
+//    (Move/Retreat) stays exposed — takes damage, does not shoot — for `disengage_frames`.
+//  * In contact a group chooses Attack (if it can hurt an enemy there) or Retreat (to the
+//    nearest region held by its side, buildings first); otherwise Idle or Move to a neighbour.
+//  * Who moves: the player with ready groups; when both have, `state.first_mover()`, which
+//    flips at every such simultaneous point (alternation along a path). The second player then
+//    answers at the same frame. `normalize_root` makes the searching player (kMax) move first
+//    and clamps every end frame to >= now: the original's enemy-rooted, time-reversed root
+//    cannot happen here.
+//
+// Immutable after construction; every method is const, noexcept and allocation-free, so one
+// instance serves all search threads.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <span>
+
+#include "staralgo/model/combat_model.h"
+#include "staralgo/model/damage_table.h"
+#include "staralgo/model/game_state.h"
+#include "staralgo/model/region_graph.h"
+#include "staralgo/model/unit_catalog.h"
+
+namespace staralgo::model {
+
+inline constexpr int kMaxActionsPerGroup = 16;
+
+/// Rules parameters, with units in the names.
+struct ModelParams {
+  Frame idle_frames = 400;          ///< how long an Idle order lasts
+  Frame disengage_frames = 48;      ///< a leaving group is exposed this long (2 s)
+  Frame max_attack_frames = 720;    ///< an Attack is reconsidered at least every 30 s
+  bool allow_retreat = true;        ///< offer Retreat in contact (false: the original's forced Attack)
+  CombatModelKind combat = CombatModelKind::kDecreased;
+  CombatParams combat_params;
+  DamageOptions damage;
+  /// Throws InvalidArgument naming the bad field.
+  void validate() const;
+};
+
+/// One group's new order inside a joint action.
+struct GroupAction {
+  std::int16_t group = 0;
+  Action action;
+};
+
+class ForwardModel {
+ public:
+  /// The catalog and graph must outlive the model. Throws InvalidArgument on bad parameters.
+  ForwardModel(const UnitCatalog& catalog, const RegionGraph& graph,
+               const std::array<Upgrades, 2>& upgrades = {}, ModelParams params = {});
+  ~ForwardModel();
+  ForwardModel(const ForwardModel&) = delete;
+  ForwardModel& operator=(const ForwardModel&) = delete;
+
+  const UnitCatalog& catalog() const noexcept { return *catalog_; }
+  const RegionGraph& graph() const noexcept { return *graph_; }
+  const DamageTable& damage() const noexcept { return damage_; }
+  const CombatModel& combat() const noexcept { return *combat_; }
+  const ModelParams& params() const noexcept { return params_; }
+
+  /// A fresh group of `count` units of `type` at full health, idle and ready now.
+  Group make_group(Player p, UnitTypeId type, int count, RegionId region, Frame now = 0) const noexcept;
+
+  /// True when a side has no groups left, or neither side has anything but buildings.
+  bool terminal(const GameState& s) const noexcept;
+  /// The player who decides now, or kNone when no group is ready (call advance()).
+  Player to_move(const GameState& s) const noexcept;
+  /// Legal actions of group `g` (ready or not) into `out` (kMaxActionsPerGroup); returns count >= 1.
+  int legal_actions(const GameState& s, int g, Action* out) const noexcept;
+  /// Issues new orders to some of `p`'s ready groups and sets the end frames (Attack lengths from
+  /// the combat model). At a simultaneous point it flips the first mover.
+  void apply(GameState& s, Player p, std::span<const GroupAction> actions) const noexcept;
+  /// Advances time, playing out fights, until some group is ready, the game ends, or `limit`.
+  void advance(GameState& s, Frame limit = kFrameNever) const noexcept;
+  /// Prepares an observed state for a search by `kMax` (see the class comment).
+  void normalize_root(GameState& s) const noexcept;
+
+  /// Frames group `g` needs to reach `to` (kFrameNever when unreachable or immobile).
+  Frame travel_frames(const Group& g, RegionId to) const noexcept;
+  /// Where group `g` would retreat to, or kNoRegion.
+  RegionId retreat_target(const GameState& s, int g) const noexcept;
+  /// True when both players are present in `r` and one can hurt the other.
+  bool in_contact(const GameState& s, RegionId r) const noexcept;
+  /// Plays out one region's fight for `frames` (<= 0: to the end). Used by tools and tests.
+  CombatResult resolve_combat(GameState& s, RegionId r, float frames) const noexcept;
+
+ private:
+  bool exposed(const Group& g, Frame now) const noexcept;
+  bool can_hurt(Player attacker_owner, UnitTypeId attacker, UnitTypeId target) const noexcept {
+    return damage_.dpf(attacker_owner, attacker, target) > 0;
+  }
+  int build_input(const GameState& s, RegionId r, CombatInput& in) const noexcept;
+  void write_back(GameState& s, const CombatInput& in) const noexcept;
+  void schedule_attacks(GameState& s, RegionId r) const noexcept;
+  void remove_dead(GameState& s) const noexcept;
+
+  const UnitCatalog* catalog_;
+  const RegionGraph* graph_;
+  ModelParams params_;
+  DamageTable damage_;
+  std::unique_ptr<CombatModel> combat_;
+};
+
+}  // namespace staralgo::model

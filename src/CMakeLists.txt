@@ -1,0 +1,56 @@
+# One target per layer, lowest first. Each links only the layers below it.
+
+# ---- core ------------------------------------------------------------------------------------
+add_library(staralgo_core STATIC core/arena.cpp)
+add_library(staralgo::core ALIAS staralgo_core)
+target_include_directories(staralgo_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(staralgo_core PRIVATE staralgo_warnings PUBLIC Threads::Threads)
+if(STARALGO_WITH_MIMALLOC)
+  target_compile_definitions(staralgo_core PRIVATE STARALGO_WITH_MIMALLOC=1)
+  target_link_libraries(staralgo_core PRIVATE mimalloc)
+endif()
+add_dependencies(staralgo_core staralgo_check_layers)
+
+# ---- model -----------------------------------------------------------------------------------
+set(EMBEDDED_TABLES ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_tables.cpp)
+add_custom_command(
+  OUTPUT ${EMBEDDED_TABLES}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED_TABLES} -DNAMES=embedded_units_csv|embedded_weapons_csv
+          -DFILES=${PROJECT_SOURCE_DIR}/data/units/bw_units.csv|${PROJECT_SOURCE_DIR}/data/units/bw_weapons.csv
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/data/units/bw_units.csv ${PROJECT_SOURCE_DIR}/data/units/bw_weapons.csv
+          ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding the Brood War unit tables"
+  VERBATIM)
+
+add_library(staralgo_model STATIC
+  model/text_util.cpp
+  model/csv_table.cpp
+  model/upgrades.cpp
+  model/unit_catalog.cpp
+  ${EMBEDDED_TABLES}
+  model/region_graph.cpp
+  model/game_state.cpp
+  model/combat/damage_table.cpp
+  model/combat/combat_model.cpp
+  model/combat/sustained_dpf.cpp
+  model/combat/decreased_dpf.cpp
+  model/combat/lanchester.cpp
+  model/forward_model.cpp
+  model/action_generator.cpp
+  model/bias_policy.cpp
+  model/evaluation.cpp
+  model/fight.cpp
+  model/fidelity.cpp)
+add_library(staralgo::model ALIAS staralgo_model)
+target_include_directories(staralgo_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
+target_link_libraries(staralgo_model PUBLIC staralgo_core PRIVATE staralgo_warnings nlohmann_json::nlohmann_json fmt::fmt)
+
+# ---- umbrella --------------------------------------------------------------------------------
+add_library(staralgo_staralgo INTERFACE)
+add_library(staralgo::staralgo ALIAS staralgo_staralgo)
+target_link_libraries(staralgo_staralgo INTERFACE staralgo_model)
+
+if(STARALGO_BUILD_CLI)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,67 @@
+// `staralgo fidelity [--data FILE] [--json]`: combat-model winner agreement with SparCraft fights.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.h"
+#include "staralgo/core/error.h"
+#include "staralgo/model/fidelity.h"
+
+namespace staralgo::cli {
+
+namespace {
+struct FidelityOptions {
+  std::string data = "data/combats/sparcraft_dev.jsonl";
+  float splash = 0.0f;
+  bool json = false;
+};
+
+int run_fidelity(const FidelityOptions& o) {
+  std::ifstream in(o.data, std::ios::binary);
+  if (!in) throw ParseError(fmt::format("{}: cannot open file", o.data));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  auto predictors = model::standard_fidelity_predictors();
+  for (auto& p : predictors)
+    if (!p.naive && p.options.damage.per_hit_rules) p.options.combat.splash_weight = o.splash;
+  const auto reports = model::evaluate_fidelity(model::UnitCatalog::standard(), ss.str(), predictors, o.data);
+  if (o.json) {
+    auto arr = nlohmann::ordered_json::array();
+    for (const auto& r : reports) {
+      nlohmann::ordered_json j;
+      j["predictor"] = r.predictor;
+      j["fights"] = r.all.fights;
+      j["agreement"] = r.all.rate();
+      for (const auto& [cat, s] : r.by_category) j["by_category"][cat] = {{"fights", s.fights}, {"agreement", s.rate()}};
+      arr.push_back(j);
+    }
+    fmt::print("{}\n", arr.dump(1));
+    return 0;
+  }
+  std::vector<std::string> cats;
+  for (const auto& [c, s] : reports.front().by_category) cats.push_back(c);
+  fmt::print("{:<64} {:>7}", "predictor", "all");
+  for (const auto& c : cats) fmt::print(" {:>12.12}", c);
+  fmt::print("\n");
+  for (const auto& r : reports) {
+    fmt::print("{:<64.64} {:>6.1f}%", r.predictor, 100 * r.all.rate());
+    for (const auto& c : cats) fmt::print(" {:>11.1f}%", 100 * r.by_category.at(c).rate());
+    fmt::print("\n");
+  }
+  fmt::print("fights scored: {} (left out: {})\n", reports.front().all.fights, reports.front().skipped);
+  return 0;
+}
+}  // namespace
+
+Command register_fidelity(CLI::App& app) {
+  auto o = std::make_shared<FidelityOptions>();
+  auto* sub = app.add_subcommand("fidelity", "Winner agreement of the combat models with SparCraft fights");
+  sub->add_option("--data", o->data, "JSON-lines fights file")->capture_default_str();
+  sub->add_option("--splash", o->splash, "splash weight for the Brood War models")->capture_default_str();
+  sub->add_flag("--json", o->json, "Print JSON");
+  return {sub, [o] { return run_fidelity(*o); }};
+}
+
+}  // namespace staralgo::cli

@@ -1,0 +1,92 @@
+#include "staralgo/core/arena.h"
+
+#include <cstdlib>
+
+#if defined(STARALGO_WITH_MIMALLOC)
+#include <mimalloc.h>
+#endif
+
+namespace staralgo {
+
+// Block header sits at the start of each block; payload follows.
+struct Arena::Block {
+  Block* next;
+  std::size_t bytes;  // payload bytes
+};
+
+Arena::Arena(std::size_t block_bytes, std::size_t cap_bytes)
+    : block_bytes_(block_bytes < 4096 ? 4096 : block_bytes), cap_(cap_bytes) {
+#if defined(STARALGO_WITH_MIMALLOC)
+  heap_ = mi_heap_new();
+#endif
+}
+
+Arena::~Arena() {
+  Block* b = head_;
+  while (b) {
+    Block* n = b->next;
+    free_block(b);
+    b = n;
+  }
+#if defined(STARALGO_WITH_MIMALLOC)
+  if (heap_) mi_heap_delete(static_cast<mi_heap_t*>(heap_));
+#endif
+}
+
+Arena::Block* Arena::new_block(std::size_t bytes) noexcept {
+  const std::size_t total = sizeof(Block) + bytes;
+  if (cap_ != 0 && reserved_ + total > cap_) return nullptr;
+  void* raw = nullptr;
+#if defined(STARALGO_WITH_MIMALLOC)
+  raw = heap_ ? mi_heap_malloc_aligned(static_cast<mi_heap_t*>(heap_), total, alignof(std::max_align_t)) : nullptr;
+#else
+  raw = ::operator new(total, std::nothrow);
+#endif
+  if (!raw) return nullptr;
+  reserved_ += total;
+  ++blocks_;
+  return new (raw) Block{nullptr, bytes};
+}
+
+void Arena::free_block(Block* b) noexcept {
+  reserved_ -= sizeof(Block) + b->bytes;
+  --blocks_;
+#if defined(STARALGO_WITH_MIMALLOC)
+  mi_free(b);
+#else
+  ::operator delete(b);
+#endif
+}
+
+void* Arena::allocate_slow(std::size_t bytes, std::size_t align) noexcept {
+  const std::size_t need = bytes + align;
+  const std::size_t payload = need > block_bytes_ ? need : block_bytes_;
+  Block* b = new_block(payload);
+  if (!b) return nullptr;
+  b->next = head_;
+  head_ = b;
+  if (!first_) first_ = b;
+  cur_ = reinterpret_cast<std::byte*>(b + 1);
+  end_ = cur_ + payload;
+  return allocate(bytes, align);
+}
+
+void Arena::reset() noexcept {
+  Block* b = head_;
+  while (b && b != first_) {
+    Block* n = b->next;
+    free_block(b);
+    b = n;
+  }
+  head_ = first_;
+  used_ = 0;
+  if (first_) {
+    first_->next = nullptr;
+    cur_ = reinterpret_cast<std::byte*>(first_ + 1);
+    end_ = cur_ + first_->bytes;
+  } else {
+    cur_ = end_ = nullptr;
+  }
+}
+
+}  // namespace staralgo

@@ -1,0 +1,26 @@
+// Helpers shared by the three combat models (internal).
+#pragma once
+
+#include "staralgo/model/combat_model.h"
+
+namespace staralgo::model::detail {
+
+inline float dpf_of(const CombatInput& in, int s, const Combatant& a, const Combatant& t) noexcept {
+  return in.table->dpf(static_cast<Player>(s), a.type, t.type);
+}
+
+/// Effective rate of one unit of `a` (side s) against every living target of the other side it
+/// can hurt, restricted to flyers (air=1), ground (air=0) or all (air=-1): the pool-weighted
+/// harmonic mean, i.e. pool / (time to kill the whole pool alone). 0 if it hurts none.
+float rate_vs_pool(const CombatInput& in, int s, const Combatant& a, int air) noexcept;
+/// Pool (count x hp) of side s's living groups that side `by` can hurt, by air (1), ground (0), all (-1).
+float hurtable_pool(const CombatInput& in, int s, int air) noexcept;
+/// Applies `damage` points to side s in target order, to groups matching `air` (-1 any), and
+/// only those side `by` can hurt. Whole units die; a remainder lowers the group's average.
+/// Returns the damage not absorbed.
+float allocate_damage(CombatInput& in, int s, float damage, int air) noexcept;
+/// Winner from what is left: the side with living units when the other has none it can lose.
+CombatResult finish(const CombatInput& in, float frames, bool finished) noexcept;
+bool is_flyer(const CombatInput& in, const Combatant& c) noexcept;
+
+}  // namespace staralgo::model::detail

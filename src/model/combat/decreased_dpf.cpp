@@ -1,0 +1,119 @@
+// Decreased DPF: an event-driven attrition model. Every shooting group focuses the first enemy
+// group (in that enemy's target order) it can hurt; damage accrues continuously on each target
+// group's front unit; the next event is the earliest unit death (or a group starting to fire
+// after closing the range gap); after each death the rates are recomputed.
+//
+// Fixes against the original (reference 4.6): the elapsed time per step is the time to the
+// *first* death, the frame budget is never overrun, damage on front units is kept (folded into
+// the group's average when the call returns), units that cannot hit the current target pick
+// another instead of idling, and armour/shields/upgrades come from the DamageTable.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "combat_common.h"
+
+namespace staralgo::model {
+
+namespace {
+
+class DecreasedDpf final : public CombatModel {
+ public:
+  explicit DecreasedDpf(CombatParams p) : CombatModel(p) {}
+  CombatModelKind kind() const noexcept override { return CombatModelKind::kDecreased; }
+
+  float splash_multiplier(const CombatInput& in, const Combatant& a, const Combatant& t) const noexcept {
+    if (params_.splash_weight <= 0 || t.count <= 1) return 1.0f;
+    const Weapon* w = in.table->weapon(a.type, t.type);
+    if (!w) return 1.0f;
+    const bool splashes = w->splash == Splash::kRadial || w->splash == Splash::kEnemy ||
+                          (w->splash == Splash::kAir && detail::is_flyer(in, t)) || a.type == 43 /* Mutalisk bounce */;
+    return splashes ? 1.0f + params_.splash_weight * std::min(t.count - 1.0f, 3.0f) : 1.0f;
+  }
+
+  CombatResult simulate(CombatInput& in, float frames) const noexcept override {
+    const float limit = frames > 0 ? frames : static_cast<float>(params_.max_frames);
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    float time = 0;
+    bool finished = false;
+    float rate[2][kMaxGroups];
+    // Guard against pathological loops: every step kills a unit or activates a group.
+    for (int step = 0; step < 100000; ++step) {
+      if (in.alive(0) <= 0 || in.alive(1) <= 0) {
+        finished = true;
+        break;
+      }
+      for (int s = 0; s < 2; ++s)
+        for (int j = 0; j < in.n[s]; ++j) rate[s][j] = 0;
+      float next_activation = kInf;
+      bool anyone_can_fire = false;
+      for (int s = 0; s < 2; ++s) {
+        const int o = 1 - s;
+        for (int i = 0; i < in.n[s]; ++i) {
+          const Combatant& a = in.side[s][i];
+          if (a.count <= 0 || !a.shoots) continue;
+          int target = -1;
+          float d = 0;
+          for (int j = 0; j < in.n[o]; ++j) {
+            if (in.side[o][j].count <= 0) continue;
+            d = detail::dpf_of(in, s, a, in.side[o][j]);
+            if (d > 0) {
+              target = j;
+              break;
+            }
+          }
+          if (target < 0) continue;
+          if (a.delay > time) {
+            if (std::isfinite(a.delay)) {
+              next_activation = std::min(next_activation, a.delay);
+              anyone_can_fire = true;
+            }
+            continue;
+          }
+          anyone_can_fire = true;
+          rate[o][target] += a.count * d * splash_multiplier(in, a, in.side[o][target]);
+        }
+      }
+      if (!anyone_can_fire) {
+        finished = true;  // nobody can hurt anybody any more
+        break;
+      }
+      float dt = std::min(next_activation - time, limit - time);
+      for (int s = 0; s < 2; ++s)
+        for (int j = 0; j < in.n[s]; ++j)
+          if (rate[s][j] > 0) {
+            const Combatant& t = in.side[s][j];
+            dt = std::min(dt, std::max(0.0f, t.hp - t.front_damage) / rate[s][j]);
+          }
+      if (dt < 0) dt = 0;
+      time += dt;
+      for (int s = 0; s < 2; ++s)
+        for (int j = 0; j < in.n[s]; ++j) {
+          if (rate[s][j] <= 0) continue;
+          Combatant& t = in.side[s][j];
+          t.front_damage += rate[s][j] * dt;
+          // Deaths (ties die together); relative epsilon absorbs float rounding.
+          if (t.front_damage >= t.hp * (1.0f - 1e-5f)) {
+            t.count -= 1;
+            t.front_damage = 0;
+          }
+        }
+      if (time >= limit) break;
+    }
+    // Keep partial damage: fold the front unit's wound into the group's average.
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < in.n[s]; ++j) {
+        Combatant& t = in.side[s][j];
+        if (t.count > 0 && t.front_damage > 0) t.hp -= t.front_damage / t.count;
+        t.front_damage = 0;
+        if (t.count < 0) t.count = 0;
+      }
+    return detail::finish(in, time, finished);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<CombatModel> make_decreased(CombatParams p) { return std::make_unique<DecreasedDpf>(p); }
+
+}  // namespace staralgo::model

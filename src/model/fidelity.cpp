@@ -1,0 +1,131 @@
+#include "staralgo/model/fidelity.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "staralgo/core/error.h"
+
+namespace staralgo::model {
+
+namespace {
+
+Army read_army(const UnitCatalog& cat, const nlohmann::json& arr, const std::string& where) {
+  Army army;
+  if (!arr.is_array()) throw ParseError(where + ": army is not an array");
+  for (const auto& e : arr) {
+    const UnitType* t = cat.find(e.at("type").get<std::string>());
+    if (!t) throw ParseError(fmt::format("{}: unknown unit type '{}'", where, e.at("type").get<std::string>()));
+    army.push_back({t->id, e.at("count").get<int>(), 0});
+  }
+  return army;
+}
+
+// The naive rule: total pool times total raw damage per frame of each unit's best weapon,
+// blind to targets (air/ground), sizes, armour and range.
+double naive_strength(const UnitCatalog& cat, const Army& mine) {
+  double hp = 0, dpf = 0;
+  for (const auto& e : mine) {
+    const UnitType& t = cat.type(e.type);
+    hp += e.count * t.max_pool();
+    auto rate = [](const Weapon& w) { return w.present() ? static_cast<double>(w.damage * w.hits) / w.cooldown_frames : 0.0; };
+    dpf += e.count * std::max(rate(t.ground), rate(t.air));
+  }
+  return hp * dpf;
+}
+
+}  // namespace
+
+std::vector<FidelityPredictor> standard_fidelity_predictors() {
+  std::vector<FidelityPredictor> out;
+  FidelityPredictor naive;
+  naive.name = "naive hp x dpf";
+  naive.naive = true;
+  naive.options.damage.per_hit_rules = false;
+  out.push_back(naive);
+  FidelityPredictor original;
+  original.name = "original rules (decreased, no armour, learned order, no range)";
+  original.options.model = CombatModelKind::kDecreased;
+  original.options.damage.per_hit_rules = false;
+  original.options.combat.target_order = TargetOrder::kLearnedPriority;
+  original.options.combat.model_range = false;
+  out.push_back(original);
+  for (auto k : {CombatModelKind::kSustained, CombatModelKind::kDecreased, CombatModelKind::kLanchester}) {
+    FidelityPredictor p;
+    p.name = to_string(k);
+    p.options.model = k;
+    p.options.damage.tanks_fight_sieged = false;  // the recorded fights use Tank Mode
+    out.push_back(p);
+  }
+  // How much of the remaining disagreement is SparCraft's shield rule, not Brood War's.
+  FidelityPredictor sc;
+  sc.name = "decreased with SparCraft's shields-as-hp rule";
+  sc.options.damage.tanks_fight_sieged = false;
+  sc.options.damage.shields_as_hp = true;
+  out.push_back(sc);
+  return out;
+}
+
+std::vector<FidelityReport> evaluate_fidelity(const UnitCatalog& catalog, const std::string& jsonl,
+                                              const std::vector<FidelityPredictor>& predictors, const std::string& source) {
+  std::vector<FidelityReport> reports(predictors.size());
+  for (std::size_t i = 0; i < predictors.size(); ++i) reports[i].predictor = predictors[i].name;
+
+  std::istringstream in(jsonl);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = fmt::format("{}:{}", source, line_no);
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception& e) {
+      throw ParseError(fmt::format("{}: invalid JSON: {}", where, e.what()));
+    }
+    try {
+      const std::string winner = j.at("winner").get<std::string>();
+      bool skip = winner == "draw";
+      if (j.contains("caveats"))
+        for (const auto& c : j["caveats"]) {
+          const std::string cv = c.get<std::string>();
+          skip |= cv == "goliath_air_weapon" || cv == "scout_air_weapon" || cv == "one_sided";
+        }
+      if (skip) {
+        for (auto& r : reports) ++r.skipped;
+        continue;
+      }
+      const Army a = read_army(catalog, j.at("a"), where), b = read_army(catalog, j.at("b"), where);
+      const std::string category = j.value("category", std::string("uncategorised"));
+      for (std::size_t i = 0; i < predictors.size(); ++i) {
+        const auto& p = predictors[i];
+        std::string predicted;
+        if (p.naive) {
+          const double sa = naive_strength(catalog, a), sb = naive_strength(catalog, b);
+          predicted = sa > sb ? "a" : (sb > sa ? "b" : "draw");
+        } else {
+          const FightOutcome o = simulate_fight(catalog, a, b, p.options);
+          predicted = o.winner == Player::kMax ? "a" : (o.winner == Player::kMin ? "b" : "draw");
+        }
+        const bool ok = predicted == winner;
+        auto& r = reports[i];
+        ++r.all.fights;
+        r.all.agree += ok;
+        ++r.by_category[category].fights;
+        r.by_category[category].agree += ok;
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw ParseError(fmt::format("{}: {}", where, e.what()));
+    } catch (const ParseError&) {
+      throw;
+    } catch (const Error& e) {
+      throw ParseError(fmt::format("{}: {}", where, e.what()));
+    }
+  }
+  return reports;
+}
+
+}  // namespace staralgo::model

@@ -1,0 +1,345 @@
+#include "staralgo/model/forward_model.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "staralgo/core/error.h"
+
+namespace staralgo::model {
+
+void ModelParams::validate() const {
+  if (idle_frames < 1) throw InvalidArgument(fmt::format("ModelParams.idle_frames = {} must be >= 1", idle_frames));
+  if (disengage_frames < 0) throw InvalidArgument(fmt::format("ModelParams.disengage_frames = {} must be >= 0", disengage_frames));
+  if (max_attack_frames < 1) throw InvalidArgument(fmt::format("ModelParams.max_attack_frames = {} must be >= 1", max_attack_frames));
+  combat_params.validate();
+}
+
+ForwardModel::ForwardModel(const UnitCatalog& catalog, const RegionGraph& graph,
+                           const std::array<Upgrades, 2>& upgrades, ModelParams params)
+    : catalog_(&catalog), graph_(&graph), params_(params), damage_(catalog, upgrades, params.damage) {
+  params_.validate();
+  if (graph.size() == 0) throw InvalidArgument("the region graph has no regions");
+  combat_ = CombatModel::create(params_.combat, params_.combat_params);
+}
+
+ForwardModel::~ForwardModel() = default;
+
+Group ForwardModel::make_group(Player p, UnitTypeId type, int count, RegionId region, Frame now) const noexcept {
+  const UnitType& t = catalog_->type(type);
+  Group g;
+  g.type = type;
+  g.player = p;
+  g.flags = static_cast<std::uint8_t>((t.is_building ? Group::kFlagBuilding : 0) | (t.is_flyer ? Group::kFlagFlyer : 0));
+  g.order = t.is_building ? Order::kNothing : Order::kIdle;
+  g.region = g.target = region;
+  g.count = static_cast<std::uint16_t>(std::clamp(count, 0, 0xFFFF));
+  g.hp = std::max(1, t.max_pool()) * kHpOne;
+  g.start = now;
+  g.end = t.is_building ? kFrameNever : now;
+  return g;
+}
+
+bool ForwardModel::terminal(const GameState& s) const noexcept {
+  bool any[2] = {false, false}, mobile[2] = {false, false};
+  for (const Group& g : s.groups()) {
+    any[index_of(g.player)] = true;
+    if (!g.is_building()) mobile[index_of(g.player)] = true;
+  }
+  return !any[0] || !any[1] || (!mobile[0] && !mobile[1]);
+}
+
+Player ForwardModel::to_move(const GameState& s) const noexcept {
+  if (terminal(s)) return Player::kNone;
+  const bool max_ready = s.has_ready(Player::kMax), min_ready = s.has_ready(Player::kMin);
+  if (max_ready && min_ready) return s.first_mover();
+  return max_ready ? Player::kMax : (min_ready ? Player::kMin : Player::kNone);
+}
+
+bool ForwardModel::exposed(const Group& g, Frame now) const noexcept {
+  if (g.order != Order::kMove && g.order != Order::kRetreat) return true;
+  if (g.end <= now) return true;  // arrived this frame, not yet relocated
+  return now - g.start < params_.disengage_frames;
+}
+
+Frame ForwardModel::travel_frames(const Group& g, RegionId to) const noexcept {
+  if (to == g.region) return 0;
+  const float speed = damage_.speed(g.player, g.type);
+  if (speed <= 0) return kFrameNever;
+  const float d = g.is_flyer() ? graph_->air_distance(g.region, to) : graph_->ground_distance(g.region, to);
+  if (!std::isfinite(d)) return kFrameNever;
+  return std::max<Frame>(1, static_cast<Frame>(std::ceil(d / speed)));
+}
+
+bool ForwardModel::in_contact(const GameState& s, RegionId r) const noexcept {
+  const Frame now = s.frame();
+  for (const Group& a : s.groups()) {
+    if (a.region != r || a.count == 0 || !exposed(a, now)) continue;
+    const bool a_shoots = a.order != Order::kMove && a.order != Order::kRetreat;
+    for (const Group& b : s.groups()) {
+      if (b.region != r || b.player == a.player || b.count == 0 || !exposed(b, now)) continue;
+      if (a_shoots && can_hurt(a.player, a.type, b.type)) return true;
+    }
+  }
+  return false;
+}
+
+RegionId ForwardModel::retreat_target(const GameState& s, int gi) const noexcept {
+  const Group& g = s.group(gi);
+  // Occupancy of regions: friendly buildings, friendly units, enemies.
+  RegionId best = kNoRegion;
+  int best_class = 3;
+  float best_d = kUnreachable;
+  for (const Group& f : s.groups()) {
+    if (f.player != g.player || f.region == g.region) continue;
+    bool enemy = false;
+    for (const Group& e : s.groups())
+      if (e.player != g.player && e.region == f.region) {
+        enemy = true;
+        break;
+      }
+    if (enemy) continue;
+    const int cls = f.is_building() ? 0 : 1;
+    const float d = g.is_flyer() ? graph_->air_distance(g.region, f.region) : graph_->ground_distance(g.region, f.region);
+    if (!std::isfinite(d)) continue;
+    if (cls < best_class || (cls == best_class && (d < best_d || (d == best_d && f.region < best)))) {
+      best = f.region;
+      best_class = cls;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+int ForwardModel::legal_actions(const GameState& s, int gi, Action* out) const noexcept {
+  const Group& g = s.group(gi);
+  if (g.is_building()) {
+    out[0] = {Order::kNothing, g.region};
+    return 1;
+  }
+  const Frame now = s.frame();
+  bool enemy_here = false, can_hit = false, threatened = false;
+  for (const Group& e : s.groups()) {
+    if (e.player == g.player || e.region != g.region || e.count == 0 || !exposed(e, now)) continue;
+    enemy_here = true;
+    if (can_hurt(g.player, g.type, e.type)) can_hit = true;
+    if (e.order != Order::kMove && e.order != Order::kRetreat && can_hurt(e.player, e.type, g.type)) threatened = true;
+  }
+  int n = 0;
+  if (enemy_here && (can_hit || threatened)) {
+    if (can_hit) out[n++] = {Order::kAttack, g.region};
+    if (params_.allow_retreat || !can_hit) {
+      const RegionId r = retreat_target(s, gi);
+      if (r != kNoRegion && travel_frames(g, r) < kFrameNever) out[n++] = {Order::kRetreat, r};
+    }
+    if (n > 0) return n;
+  }
+  out[n++] = {Order::kIdle, g.region};
+  if (damage_.speed(g.player, g.type) <= 0) return n;
+  auto nb = g.is_flyer() ? graph_->air_neighbours(g.region) : graph_->neighbours(g.region);
+  for (RegionId r : nb) {
+    if (n >= kMaxActionsPerGroup) break;
+    out[n++] = {Order::kMove, r};
+  }
+  return n;
+}
+
+int ForwardModel::build_input(const GameState& s, RegionId r, CombatInput& in) const noexcept {
+  in.n = {0, 0};
+  in.table = &damage_;
+  const Frame now = s.frame();
+  for (int i = 0; i < s.size(); ++i) {
+    const Group& g = s.group(i);
+    if (g.region != r || g.count == 0 || !exposed(g, now)) continue;
+    const int side = index_of(g.player);
+    Combatant& c = in.side[side][in.n[side]++];
+    c = Combatant{};
+    c.group = static_cast<std::int16_t>(i);
+    c.type = g.type;
+    c.shoots = g.order != Order::kMove && g.order != Order::kRetreat;
+    c.count = g.count;
+    c.hp = static_cast<float>(g.hp) / kHpOne;
+  }
+  return in.n[0] + in.n[1];
+}
+
+void ForwardModel::write_back(GameState& s, const CombatInput& in) const noexcept {
+  for (int side = 0; side < 2; ++side)
+    for (int k = 0; k < in.n[side]; ++k) {
+      const Combatant& c = in.side[side][k];
+      Group& g = s.group(c.group);
+      const float cnt = std::max(0.0f, std::round(c.count));
+      g.count = static_cast<std::uint16_t>(cnt);
+      g.hp = std::max<HitPoints>(1, static_cast<HitPoints>(std::lround(std::max(0.0f, c.hp) * kHpOne)));
+    }
+}
+
+void ForwardModel::remove_dead(GameState& s) const noexcept {
+  for (int i = 0; i < s.size();)
+    if (s.group(i).count == 0) s.remove(i);
+    else ++i;
+}
+
+CombatResult ForwardModel::resolve_combat(GameState& s, RegionId r, float frames) const noexcept {
+  CombatInput in;
+  build_input(s, r, in);
+  combat_->prepare(in);
+  const CombatResult res = combat_->simulate(in, frames);
+  write_back(s, in);
+  remove_dead(s);
+  return res;
+}
+
+void ForwardModel::schedule_attacks(GameState& s, RegionId r) const noexcept {
+  const Frame now = s.frame();
+  Frame end = now + params_.idle_frames;
+  if (in_contact(s, r)) {
+    CombatInput in;
+    build_input(s, r, in);
+    combat_->prepare(in);
+    const float len = combat_->predict_length(in);
+    if (std::isfinite(len)) end = now + std::clamp<Frame>(static_cast<Frame>(std::ceil(len)), 1, params_.max_attack_frames);
+  } else {
+    end = now;  // nothing to fight: ready at once
+  }
+  for (Group& g : s.groups())
+    if (g.region == r && g.order == Order::kAttack) {
+      g.end = end;
+      if (end == now) g.order = Order::kIdle;
+    }
+}
+
+void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> actions) const noexcept {
+  const bool simultaneous = s.has_ready(Player::kMax) && s.has_ready(Player::kMin);
+  const Frame now = s.frame();
+  RegionId attack_regions[kMaxGroups];
+  int n_attack = 0;
+  for (const GroupAction& ga : actions) {
+    if (ga.group < 0 || ga.group >= s.size()) continue;
+    Group& g = s.group(ga.group);
+    if (g.player != p || g.is_building()) continue;
+    g.order = ga.action.order;
+    g.start = now;
+    switch (ga.action.order) {
+      case Order::kMove:
+      case Order::kRetreat: {
+        const Frame t = travel_frames(g, ga.action.target);
+        if (t >= kFrameNever || ga.action.target == g.region) {
+          g.order = Order::kIdle;
+          g.target = g.region;
+          g.end = frame_add(now, params_.idle_frames);
+        } else {
+          g.target = ga.action.target;
+          g.end = frame_add(now, t);
+        }
+        break;
+      }
+      case Order::kAttack:
+        g.target = g.region;
+        g.end = now + 1;
+        if (std::find(attack_regions, attack_regions + n_attack, g.region) == attack_regions + n_attack)
+          attack_regions[n_attack++] = g.region;
+        break;
+      case Order::kNothing:
+      case Order::kIdle:
+        g.order = Order::kIdle;
+        g.target = g.region;
+        g.end = frame_add(now, params_.idle_frames);
+        break;
+    }
+  }
+  for (int k = 0; k < n_attack; ++k) schedule_attacks(s, attack_regions[k]);
+  if (simultaneous) s.set_first_mover(opponent(s.first_mover()));
+}
+
+void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
+  RegionId regions[kMaxGroups];
+  for (int guard = 0; guard < 100000; ++guard) {
+    if (terminal(s) || s.has_ready(Player::kMax) || s.has_ready(Player::kMin)) return;
+    const Frame now = s.frame();
+    Frame next = kFrameNever;
+    for (const Group& g : s.groups()) {
+      if (g.is_building()) continue;
+      next = std::min(next, g.end);
+      if ((g.order == Order::kMove || g.order == Order::kRetreat) && now - g.start < params_.disengage_frames)
+        next = std::min(next, g.start + params_.disengage_frames);
+    }
+    if (next <= now) next = now + 1;
+    const bool capped = next > limit;
+    if (capped) next = std::max(limit, now);
+    const float dt = static_cast<float>(next - now);
+
+    // Fights in every region in contact progress by dt.
+    int nr = 0;
+    for (const Group& g : s.groups())
+      if (std::find(regions, regions + nr, g.region) == regions + nr) regions[nr++] = g.region;
+    bool deaths = false;
+    for (int k = 0; k < nr && dt > 0; ++k) {
+      if (!in_contact(s, regions[k])) continue;
+      CombatInput in;
+      build_input(s, regions[k], in);
+      combat_->prepare(in);
+      combat_->simulate(in, dt);
+      write_back(s, in);
+      deaths = true;
+    }
+    if (deaths) remove_dead(s);
+    s.set_frame(next);
+    if (capped) return;
+
+    // Completed orders.
+    int nd = 0;
+    for (Group& g : s.groups()) {
+      if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.start + params_.disengage_frames == next &&
+          std::find(regions, regions + nd, g.region) == regions + nd)
+        regions[nd++] = g.region;  // it just left the fight in its source region
+      if (g.is_building() || g.end > next) continue;
+      if (g.order == Order::kMove || g.order == Order::kRetreat) {
+        if (std::find(regions, regions + nd, g.target) == regions + nd) regions[nd++] = g.target;
+        g.region = g.target;
+        g.order = Order::kIdle;
+      }
+    }
+    // Fights whose participants changed get new Attack end frames; decided fights release
+    // their Attack groups at once.
+    for (const Group& g : s.groups())
+      if (g.order == Order::kAttack && std::find(regions, regions + nd, g.region) == regions + nd) {
+        if (!in_contact(s, g.region)) regions[nd++] = g.region;
+      }
+    for (int k = 0; k < nd; ++k) {
+      bool has_attack = false;
+      for (const Group& g : s.groups()) has_attack |= g.order == Order::kAttack && g.region == regions[k] && g.end > next;
+      if (has_attack) schedule_attacks(s, regions[k]);
+    }
+    s.merge_groups();
+  }
+}
+
+void ForwardModel::normalize_root(GameState& s) const noexcept {
+  const Frame now = s.frame();
+  for (Group& g : s.groups()) {
+    const UnitType& t = catalog_->type(g.type);
+    g.flags = static_cast<std::uint8_t>((t.is_building ? Group::kFlagBuilding : 0) | (t.is_flyer ? Group::kFlagFlyer : 0));
+    if (g.is_building()) {
+      g.order = Order::kNothing;
+      g.target = g.region;
+      g.end = kFrameNever;
+      continue;
+    }
+    if (g.player == Player::kMax) {
+      g.end = now;
+      g.start = std::min(g.start, now);
+    } else if (g.end < now) {
+      g.end = now;
+    }
+    if (g.start > now) g.start = now;
+    if (g.order == Order::kNothing) g.order = Order::kIdle;
+    if (g.order != Order::kMove && g.order != Order::kRetreat) g.target = g.region;
+  }
+  s.set_first_mover(Player::kMax);
+  remove_dead(s);
+  s.merge_groups();
+}
+
+}  // namespace staralgo::model

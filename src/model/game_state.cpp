@@ -1,0 +1,98 @@
+#include "staralgo/model/game_state.h"
+
+#include <algorithm>
+#include <tuple>
+
+namespace staralgo::model {
+
+const char* to_string(Order o) noexcept {
+  switch (o) {
+    case Order::kNothing: return "nothing";
+    case Order::kIdle: return "hold";
+    case Order::kMove: return "move";
+    case Order::kAttack: return "attack";
+    case Order::kRetreat: return "retreat";
+  }
+  return "?";
+}
+
+bool GameState::has_ready(Player p) const noexcept {
+  for (int i = 0; i < size_; ++i) {
+    const Group& g = groups_[i];
+    if (g.player == p && !g.is_building() && g.end <= frame_) return true;
+  }
+  return false;
+}
+
+int GameState::unit_count(Player p) const noexcept {
+  int n = 0;
+  for (int i = 0; i < size_; ++i)
+    if (groups_[i].player == p) n += groups_[i].count;
+  return n;
+}
+
+void GameState::merge_groups() noexcept {
+  for (int i = 0; i < size_; ++i) {
+    Group& a = groups_[i];
+    for (int j = i + 1; j < size_;) {
+      const Group& b = groups_[j];
+      const bool same = a.player == b.player && a.type == b.type && a.region == b.region &&
+                        a.order == b.order && a.target == b.target &&
+                        ((a.end <= frame_ && b.end <= frame_) || a.end == b.end);
+      if (same && a.count + b.count <= 0xFFFF) {
+        const std::int64_t total = static_cast<std::int64_t>(a.hp) * a.count + static_cast<std::int64_t>(b.hp) * b.count;
+        a.count = static_cast<std::uint16_t>(a.count + b.count);
+        a.hp = static_cast<HitPoints>(total / a.count);
+        a.start = std::min(a.start, b.start);
+        a.end = std::min(a.end, b.end);
+        remove(j);
+      } else {
+        ++j;
+      }
+    }
+  }
+}
+
+namespace {
+auto key(const Group& g) {
+  return std::make_tuple(g.player, g.type, g.region, g.order, g.target, g.end, g.hp, g.count, g.start);
+}
+}  // namespace
+
+void GameState::canonicalize() noexcept {
+  std::sort(groups_.begin(), groups_.begin() + size_, [](const Group& a, const Group& b) { return key(a) < key(b); });
+}
+
+std::uint64_t GameState::hash() const noexcept {
+  // FNV-1a over the fields (not the padding), then a final avalanche.
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto mix = [&h](std::uint64_t v) {
+    for (int k = 0; k < 8; ++k) {
+      h ^= (v >> (8 * k)) & 0xFF;
+      h *= 0x100000001b3ull;
+    }
+  };
+  mix(static_cast<std::uint64_t>(frame_));
+  mix(static_cast<std::uint64_t>(first_mover_));
+  for (int i = 0; i < size_; ++i) {
+    const Group& g = groups_[i];
+    mix(static_cast<std::uint64_t>(g.type) | static_cast<std::uint64_t>(g.player) << 8 |
+        static_cast<std::uint64_t>(g.order) << 16 | static_cast<std::uint64_t>(g.region) << 24 |
+        static_cast<std::uint64_t>(g.target) << 40 | static_cast<std::uint64_t>(g.count) << 56);
+    mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(g.hp)) | static_cast<std::uint64_t>(static_cast<std::uint32_t>(g.end)) << 32);
+    mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(g.start)) | static_cast<std::uint64_t>(g.count >> 8) << 32);
+  }
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  return h;
+}
+
+bool operator==(const GameState& a, const GameState& b) noexcept {
+  if (a.frame_ != b.frame_ || a.size_ != b.size_ || a.first_mover_ != b.first_mover_) return false;
+  for (int i = 0; i < a.size_; ++i)
+    if (!(a.groups_[i] == b.groups_[i])) return false;
+  return true;
+}
+
+}  // namespace staralgo::model

@@ -1,0 +1,112 @@
+// Readable fights from the real tables that every combat model must agree with.
+#include <gtest/gtest.h>
+
+#include "staralgo/core/error.h"
+#include "staralgo/model/fight.h"
+
+namespace staralgo::model {
+namespace {
+
+const UnitCatalog& cat() { return UnitCatalog::standard(); }
+
+class EveryModel : public ::testing::TestWithParam<CombatModelKind> {
+ protected:
+  FightOutcome fight(const char* a, const char* b) {
+    FightOptions o;
+    o.model = GetParam();
+    return simulate_fight(cat(), parse_army(cat(), a), parse_army(cat(), b), o);
+  }
+};
+
+TEST_P(EveryModel, TwoMarinesBeatOne) {
+  const auto r = fight("2 Terran_Marine", "1 Terran_Marine");
+  EXPECT_EQ(r.winner, Player::kMax);
+  ASSERT_EQ(r.survivors[0].size(), 1u);
+  EXPECT_GE(r.survivors[0][0].count, 1);
+  EXPECT_TRUE(r.survivors[1].empty());
+}
+
+TEST_P(EveryModel, ZealotBeatsMarine) { EXPECT_EQ(fight("1 Protoss_Zealot", "1 Terran_Marine").winner, Player::kMax); }
+
+TEST_P(EveryModel, ZealotCannotDamageMutalisk) {
+  const auto r = fight("1 Protoss_Zealot", "1 Zerg_Mutalisk");
+  EXPECT_EQ(r.winner, Player::kMin);
+  ASSERT_EQ(r.survivors[1].size(), 1u);
+  EXPECT_FLOAT_EQ(r.survivors[1][0].hp, 120.0f);  // untouched
+}
+
+TEST_P(EveryModel, TwelveZerglingsBeatOneZealot) {
+  EXPECT_EQ(fight("12 Zerg_Zergling", "1 Protoss_Zealot").winner, Player::kMax);
+}
+
+TEST_P(EveryModel, EqualArmiesDrawOrNearlySo) {
+  const auto r = fight("10 Terran_Marine", "10 Terran_Marine");
+  // Symmetric: neither side may keep more than one unit.
+  int left = 0;
+  for (const auto& s : r.survivors)
+    for (const auto& e : s) left += e.count;
+  EXPECT_LE(left, 1);
+}
+
+TEST_P(EveryModel, MoreIsBetter) {
+  EXPECT_EQ(fight("12 Zerg_Hydralisk", "6 Zerg_Hydralisk").winner, Player::kMax);
+  EXPECT_EQ(fight("6 Protoss_Dragoon", "12 Protoss_Dragoon").winner, Player::kMin);
+}
+
+TEST_P(EveryModel, ArmourUpgradesHelpTheArmouredSide) {
+  // Zerglings do 5 a hit; +3 infantry armour on the Marines takes 3 of it away.
+  FightOptions up, plain;
+  up.model = plain.model = GetParam();
+  up.upgrades[1].set(Upgrade::kTerranInfantryArmor, 3);
+  const Army lings = parse_army(cat(), "14 Zerg_Zergling"), marines = parse_army(cat(), "9 Terran_Marine");
+  auto pool = [](const Army& a) {
+    float p = 0;
+    for (const auto& e : a) p += e.count * e.hp;
+    return p;
+  };
+  const auto with = simulate_fight(cat(), lings, marines, up), without = simulate_fight(cat(), lings, marines, plain);
+  EXPECT_LT(pool(with.survivors[0]), pool(without.survivors[0]));
+  EXPECT_GE(pool(with.survivors[1]), pool(without.survivors[1]));
+}
+
+TEST_P(EveryModel, LengthIsPositiveAndFinite) {
+  const auto r = fight("8 Zerg_Hydralisk", "4 Protoss_Dragoon");
+  EXPECT_GT(r.frames, 0.0f);
+  EXPECT_LT(r.frames, 24.0f * 60);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, EveryModel,
+                         ::testing::Values(CombatModelKind::kSustained, CombatModelKind::kDecreased, CombatModelKind::kLanchester),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+TEST(CombatModels, ParseArmyErrors) {
+  EXPECT_THROW(parse_army(cat(), "3 Terran_Marin"), InvalidArgument);
+  EXPECT_THROW(parse_army(cat(), "0 Terran_Marine"), InvalidArgument);
+  EXPECT_THROW(parse_army(cat(), "99999 Terran_Marine"), InvalidArgument);
+  EXPECT_THROW(parse_army(cat(), "3x"), InvalidArgument);
+  EXPECT_THROW(parse_army(cat(), "2 Protoss_Scarab"), InvalidArgument);
+  EXPECT_THROW(simulate_fight(cat(), {}, parse_army(cat(), "1 Marine")), InvalidArgument);
+  const Army a = parse_army(cat(), "12 Terran_Marine, 4 Terran_Medic, 2 marine");
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0].count, 14);
+}
+
+TEST(CombatModels, DecreasedKeepsPartialDamage) {
+  // Repeated short fights must add up: 12 short rounds kill like one long one (the original
+  // threw the front unit's damage away and never killed high-HP units this way).
+  const DamageTable t(cat(), {});
+  const auto model = CombatModel::create(CombatModelKind::kDecreased);
+  CombatInput in;
+  in.table = &t;
+  in.side[0][0] = Combatant{0, 0, true, false, 4, 40};          // 4 Marines
+  in.side[1][0] = Combatant{0, 39, true, false, 1, 400};        // 1 Ultralisk
+  in.n = {1, 1};
+  // The Ultralisk cannot reach in time if it is far: strip its damage by making it leave.
+  in.side[1][0].shoots = false;
+  model->prepare(in);
+  for (int i = 0; i < 40; ++i) model->simulate(in, 5);
+  EXPECT_LT(in.side[1][0].count * in.side[1][0].hp, 400.0f - 4 * 0.35f * 200 * 0.5f);
+}
+
+}  // namespace
+}  // namespace staralgo::model

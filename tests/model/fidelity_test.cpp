@@ -1,0 +1,51 @@
+// Combat-model fidelity against the 1,022 SparCraft fights shipped in data/combats.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "staralgo/core/error.h"
+#include "staralgo/model/fidelity.h"
+#include "test_data.h"
+
+namespace staralgo::model {
+namespace {
+
+std::string read(const std::string& p) {
+  std::ifstream in(p);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Fidelity, BroodWarRulesBeatTheNaiveRule) {
+  const auto reports = evaluate_fidelity(UnitCatalog::standard(), read(test::data_path("combats/sparcraft_dev.jsonl")),
+                                         standard_fidelity_predictors());
+  ASSERT_EQ(reports.size(), 6u);
+  const auto& naive = reports[0];
+  const auto& decreased = reports[3];
+  for (const auto& r : reports) {
+    std::printf("%-66s %5.1f%%  boundary %5.1f%%\n", r.predictor.c_str(), 100 * r.all.rate(),
+                100 * r.by_category.at("boundary").rate());
+  }
+  EXPECT_EQ(naive.all.fights, 888);
+  EXPECT_EQ(naive.skipped, 134);
+  EXPECT_GT(decreased.all.rate(), 0.86);
+  EXPECT_GT(decreased.all.rate(), naive.all.rate() + 0.08);
+  EXPECT_GT(decreased.by_category.at("boundary").rate(), naive.by_category.at("boundary").rate());
+}
+
+TEST(Fidelity, MalformedLinesNameTheLine) {
+  try {
+    evaluate_fidelity(UnitCatalog::standard(), "\n{\"winner\":\"a\",\"a\":[],\"b\":[]}\nnot json\n", standard_fidelity_predictors(), "f.jsonl");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("f.jsonl:2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(evaluate_fidelity(UnitCatalog::standard(), "{\"winner\":\"a\",\"a\":[{\"type\":\"Nope\",\"count\":1}],\"b\":[]}",
+                                 standard_fidelity_predictors()),
+               ParseError);
+}
+
+}  // namespace
+}  // namespace staralgo::model

@@ -1,0 +1,218 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model_fixture.h"
+#include "staralgo/model/bias_policy.h"
+#include "staralgo/model/evaluation.h"
+
+namespace staralgo::model {
+namespace {
+
+using test::ModelFixture;
+
+TEST(GameState, CopyIsEqualAndIndependent) {
+  ModelFixture f;
+  GameState s = f.typical();
+  GameState c = s;
+  EXPECT_EQ(c, s);
+  EXPECT_EQ(c.hash(), s.hash());
+  c.group(0).count = 7;
+  EXPECT_FALSE(c == s);
+  static_assert(sizeof(Group) == 24);
+}
+
+TEST(GameState, MergeReaveragesHitPoints) {
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Marine", 2, 3);
+  f.add(s, Player::kMax, "Terran_Marine", 2, 3);
+  s.group(1).hp = 20 * kHpOne;
+  s.merge_groups();
+  ASSERT_EQ(s.size(), 1);
+  EXPECT_EQ(s.group(0).count, 4);
+  EXPECT_EQ(s.group(0).hp, 30 * kHpOne);
+  // Different targets never merge (the original lost one destination).
+  GameState t;
+  f.add(t, Player::kMax, "Terran_Marine", 2, 3);
+  f.add(t, Player::kMax, "Terran_Marine", 2, 3);
+  t.group(0).order = t.group(1).order = Order::kMove;
+  t.group(0).target = 2;
+  t.group(1).target = 7;
+  t.group(0).end = t.group(1).end = 100;
+  t.merge_groups();
+  EXPECT_EQ(t.size(), 2);
+}
+
+TEST(ForwardModel, RootIsNormalisedForTheSearchingPlayer) {
+  ModelFixture f;
+  GameState s;
+  s.set_frame(6000);
+  f.add(s, Player::kMax, "Zerg_Zergling", 6, 0);
+  f.add(s, Player::kMin, "Protoss_Zealot", 2, 5);
+  s.group(0).end = 0;       // stale end frames as a bot might hand them in
+  s.group(1).end = 10;
+  s.set_first_mover(Player::kMin);
+  f.fm->normalize_root(s);
+  EXPECT_EQ(f.fm->to_move(s), Player::kMax);
+  for (const Group& g : s.groups()) EXPECT_GE(g.end, s.frame());
+}
+
+TEST(ForwardModel, MoveTakesDistanceOverSpeed) {
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Marine", 4, 0);
+  f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+  GroupAction a{0, {Order::kMove, 1}};
+  f.fm->apply(s, Player::kMax, {&a, 1});
+  EXPECT_EQ(s.group(0).end, 250);  // 1000 px at 4 px/frame
+  f.fm->advance(s);
+  EXPECT_EQ(s.frame(), 250);
+  EXPECT_EQ(s.group(0).region, 1);
+  EXPECT_EQ(f.fm->to_move(s), Player::kMax);
+}
+
+TEST(ForwardModel, ContactMeansCombatAndAttackEndsWhenDecided) {
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Marine", 12, 5);
+  f.add(s, Player::kMin, "Zerg_Zergling", 6, 5);
+  f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+  f.fm->normalize_root(s);
+  Action acts[kMaxActionsPerGroup];
+  const int n = f.fm->legal_actions(s, 0, acts);
+  ASSERT_GE(n, 1);
+  EXPECT_EQ(acts[0].order, Order::kAttack);
+  ChoiceSet cs;
+  collect_choices(*f.fm, s, Player::kMax, cs);
+  JointAction j;
+  j.n = cs.n;
+  for (int i = 0; i < cs.n; ++i) j.pick[i] = 0;
+  apply_joint(*f.fm, s, cs, j);
+  // The Zerglings answer at the same frame (simultaneous point), then time advances.
+  EXPECT_EQ(f.fm->to_move(s), Player::kMin);
+  collect_choices(*f.fm, s, Player::kMin, cs);
+  j.n = cs.n;
+  for (int i = 0; i < cs.n; ++i) j.pick[i] = 0;
+  apply_joint(*f.fm, s, cs, j);
+  f.fm->advance(s);
+  EXPECT_GT(s.frame(), 0);
+  EXPECT_EQ(s.unit_count(Player::kMin), 1);  // only the Hatchery is left
+  EXPECT_GT(s.unit_count(Player::kMax), 6);
+}
+
+TEST(ForwardModel, RetreatLeavesTheFightAfterTheExposureWindow) {
+  ModelParams p;
+  p.disengage_frames = 24;
+  ModelFixture f(p);
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+  f.add(s, Player::kMax, "Terran_Marine", 4, 5);
+  f.add(s, Player::kMin, "Zerg_Hydralisk", 12, 5);
+  f.fm->normalize_root(s);
+  Action acts[kMaxActionsPerGroup];
+  const int n = f.fm->legal_actions(s, 1, acts);
+  ASSERT_EQ(n, 2);
+  EXPECT_EQ(acts[1].order, Order::kRetreat);
+  EXPECT_EQ(acts[1].target, 0);
+  GroupAction a{1, acts[1]};
+  f.fm->apply(s, Player::kMax, {&a, 1});
+  GroupAction hold{2, {Order::kAttack, 5}};
+  f.fm->apply(s, Player::kMin, {&hold, 1});
+  f.fm->advance(s, 24);
+  const int after_window = s.unit_count(Player::kMax);
+  f.fm->advance(s, 200);
+  // No losses once out of the window (the original kept retreating units in the fight).
+  EXPECT_EQ(s.unit_count(Player::kMax), after_window);
+  EXPECT_GT(after_window, 1);
+}
+
+TEST(ForwardModel, FlyersUseAirNeighbours) {
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMax, "Zerg_Mutalisk", 3, 3);
+  f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+  Action acts[kMaxActionsPerGroup];
+  const int n = f.fm->legal_actions(s, 0, acts);
+  bool to_island = false;
+  for (int k = 0; k < n; ++k) to_island |= acts[k].order == Order::kMove && acts[k].target == 16;
+  EXPECT_TRUE(to_island);
+  GameState t;
+  f.add(t, Player::kMax, "Zerg_Zergling", 3, 3);
+  const int m = f.fm->legal_actions(t, 0, acts);
+  for (int k = 0; k < m; ++k) EXPECT_NE(acts[k].target, 16);
+}
+
+// Conformance over many random playouts: time is monotone, counts never grow, playouts end.
+TEST(ForwardModel, RandomPlayoutInvariants) {
+  ModelFixture f;
+  const DestroyScoreEvaluation eval;
+  for (int seed = 0; seed < 200; ++seed) {
+    Rng rng(seed);
+    GameState s = f.typical();
+    const GameState root = s;
+    ChoiceSet cs;
+    JointAction j;
+    BiasPolicy::Context ctx;
+    int units[2] = {s.unit_count(Player::kMax), s.unit_count(Player::kMin)};
+    int steps = 0;
+    const Frame horizon = root.frame() + 2880;
+    while (steps < 5000) {
+      Player p = f.fm->to_move(s);
+      if (p == Player::kNone) {
+        if (f.fm->terminal(s) || s.frame() >= horizon) break;
+        const Frame before = s.frame();
+        f.fm->advance(s, horizon);
+        ASSERT_GE(s.frame(), before);
+        continue;
+      }
+      if (s.frame() >= horizon) break;
+      collect_choices(*f.fm, s, p, cs);
+      ASSERT_GT(cs.n, 0);
+      if (seed % 2) {
+        BiasPolicy::make_context(*f.fm, s, p, ctx);
+        BiasPolicy::sample(ctx, cs, rng, j);
+      } else {
+        sample_uniform(cs, rng, j);
+      }
+      const Frame before = s.frame();
+      apply_joint(*f.fm, s, cs, j);
+      f.fm->advance(s, horizon);
+      ASSERT_GE(s.frame(), before);
+      for (const Group& g : s.groups()) {
+        ASSERT_GT(g.count, 0);
+        ASSERT_GT(g.hp, 0);
+        ASSERT_LT(g.region, f.graph.size());
+      }
+      const int now[2] = {s.unit_count(Player::kMax), s.unit_count(Player::kMin)};
+      ASSERT_LE(now[0], units[0]);
+      ASSERT_LE(now[1], units[1]);
+      units[0] = now[0];
+      units[1] = now[1];
+      ++steps;
+    }
+    EXPECT_LT(steps, 5000) << "seed " << seed;
+    const double v = eval.value(*f.fm, s);
+    EXPECT_TRUE(std::isfinite(v));
+    EXPECT_LE(std::fabs(v), 1.0);
+  }
+}
+
+TEST(Evaluation, DefinedWhenBothArmiesAreGone) {
+  ModelFixture f;
+  GameState empty;
+  const DestroyScoreEvaluation eval;
+  EXPECT_EQ(eval.value(*f.fm, empty), 0.0);
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Marine", 1, 0);
+  EXPECT_EQ(eval.value(*f.fm, s), 1.0);
+  f.add(s, Player::kMin, "Terran_Marine", 1, 2);
+  EXPECT_EQ(eval.value(*f.fm, s), 0.0);
+  s.group(1).hp = 20 * kHpOne;  // half health counts half
+  EXPECT_NEAR(eval.value(*f.fm, s), (100 - 50) / 150.0, 1e-9);
+  EXPECT_NEAR(time_discount(2880), 0.75, 0.001);
+  EXPECT_EQ(time_discount(-5), 1.0);
+}
+
+}  // namespace
+}  // namespace staralgo::model
