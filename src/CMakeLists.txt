@@ -46,10 +46,15 @@ add_library(staralgo::model ALIAS staralgo_model)
 target_include_directories(staralgo_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
 target_link_libraries(staralgo_model PUBLIC staralgo_core PRIVATE staralgo_warnings nlohmann_json::nlohmann_json fmt::fmt)
 
+# ---- mapping: region graphs from walkability grids ----------------------------------------
+add_library(staralgo_mapping STATIC mapping/walk_grid.cpp mapping/map_analyzer.cpp mapping/svg.cpp)
+add_library(staralgo::mapping ALIAS staralgo_mapping)
+target_link_libraries(staralgo_mapping PUBLIC staralgo_model PRIVATE staralgo_warnings fmt::fmt)
+
 # ---- umbrella --------------------------------------------------------------------------------
 add_library(staralgo_staralgo INTERFACE)
 add_library(staralgo::staralgo ALIAS staralgo_staralgo)
-target_link_libraries(staralgo_staralgo INTERFACE staralgo_model)
+target_link_libraries(staralgo_staralgo INTERFACE staralgo_model staralgo_mapping)
 
 if(STARALGO_BUILD_CLI)
   add_subdirectory(cli)

@@ -21,3 +21,4 @@ staralgo_test(model_tests
           model/region_graph_test.cpp model/forward_model_test.cpp model/fidelity_test.cpp
           model/action_test.cpp
   LIBS staralgo::model)
+staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo::mapping)

@@ -16,5 +16,6 @@ struct Command {
 Command register_units(CLI::App& app);
 Command register_combat(CLI::App& app);
 Command register_fidelity(CLI::App& app);
+Command register_map(CLI::App& app);
 
 }  // namespace staralgo::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       staralgo::cli::register_units(app),
       staralgo::cli::register_combat(app),
       staralgo::cli::register_fidelity(app),
+      staralgo::cli::register_map(app),
   };
   try {
     app.parse(argc, argv);

@@ -1,0 +1,70 @@
+// `staralgo map analyze FILE.map [--out graph.json] [--svg out.svg] [--json]`.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "staralgo/core/error.h"
+#include "staralgo/mapping/map_analyzer.h"
+
+namespace staralgo::cli {
+
+namespace {
+struct MapOptions {
+  std::string file, out, svg;
+  bool json = false;
+};
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw Error(fmt::format("{}: cannot write file", path));
+  f << text;
+}
+
+int run_analyze(const MapOptions& o) {
+  const mapping::WalkGrid grid = mapping::load_map(o.file);
+  const mapping::MapAnalysis a = mapping::analyze(grid);
+  const model::RegionGraph& g = a.graph;
+  if (!o.out.empty()) g.save(o.out);
+  if (!o.svg.empty()) write_file(o.svg, mapping::render_svg(grid, a));
+  int starts = 0, bases = 0;
+  for (const auto& r : g.regions())
+    for (const auto& b : r.bases) (b.is_start ? starts : bases)++;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["map"] = grid.name;
+    j["width"] = grid.width;
+    j["height"] = grid.height;
+    auto& rs = j["regions"] = nlohmann::ordered_json::array();
+    for (const auto& r : g.regions())
+      rs.push_back({{"id", r.id}, {"center", {r.center.x, r.center.y}}, {"component", r.component}, {"size_px2", r.size_px2},
+                    {"bases", r.bases.size()}});
+    auto& cs = j["chokepoints"] = nlohmann::ordered_json::array();
+    for (const auto& c : g.chokepoints())
+      cs.push_back({{"id", c.id}, {"regions", {c.a, c.b}}, {"width", c.width_px}, {"center", {c.center.x, c.center.y}}});
+    j["components"] = g.components();
+    j["start_locations"] = starts;
+    j["elapsed_ms"] = a.elapsed_ms;
+    fmt::print("{}\n", j.dump());
+    return 0;
+  }
+  fmt::print("{}: {}x{} cells, {} regions, {} chokepoints, {} land components, {} start locations, {} other bases, {:.1f} ms\n",
+             grid.name, grid.width, grid.height, g.size(), g.chokepoints().size(), g.components(), starts, bases, a.elapsed_ms);
+  return 0;
+}
+}  // namespace
+
+Command register_map(CLI::App& app) {
+  auto o = std::make_shared<MapOptions>();
+  auto* sub = app.add_subcommand("map", "Map analysis: region graphs from walkability grids");
+  sub->require_subcommand(1);
+  auto* an = sub->add_subcommand("analyze", "Decompose a .map grid into regions and chokepoints");
+  an->add_option("file", o->file, "Octile .map file (sidecars .starts/.neutrals/.height.txt are read when present)")->required();
+  an->add_option("--out", o->out, "Write the region graph JSON here");
+  an->add_option("--svg", o->svg, "Write an SVG picture here");
+  an->add_flag("--json", o->json, "Print JSON");
+  return {sub, [o] { return run_analyze(*o); }};
+}
+
+}  // namespace staralgo::cli
