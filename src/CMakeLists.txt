@@ -51,6 +51,20 @@ add_library(staralgo_mapping STATIC mapping/walk_grid.cpp mapping/map_analyzer.c
 add_library(staralgo::mapping ALIAS staralgo_mapping)
 target_link_libraries(staralgo_mapping PUBLIC staralgo_model PRIVATE staralgo_warnings fmt::fmt)
 
+# ---- search: algorithms against the DurativeGame concept (no StarCraft) ----------------------
+add_library(staralgo_search STATIC search/mctscd_params.cpp)
+add_library(staralgo::search ALIAS staralgo_search)
+target_link_libraries(staralgo_search PUBLIC staralgo_core PRIVATE staralgo_warnings fmt::fmt)
+
+# ---- sched: thread backends and frame budgets --------------------------------------------------
+add_library(staralgo_sched STATIC sched/executors.cpp)
+add_library(staralgo::sched ALIAS staralgo_sched)
+target_link_libraries(staralgo_sched PUBLIC staralgo_search PRIVATE staralgo_warnings fmt::fmt)
+if(STARALGO_WITH_TBB)
+  target_compile_definitions(staralgo_sched PRIVATE STARALGO_WITH_TBB=1)
+  target_link_libraries(staralgo_sched PRIVATE TBB::tbb)
+endif()
+
 # ---- umbrella --------------------------------------------------------------------------------
 add_library(staralgo_staralgo INTERFACE)
 add_library(staralgo::staralgo ALIAS staralgo_staralgo)

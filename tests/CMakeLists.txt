@@ -6,7 +6,7 @@ function(staralgo_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main staralgo_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE STARALGO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   set(labels ${T_LABEL})
   if(NOT labels)
@@ -22,3 +22,4 @@ staralgo_test(model_tests
           model/action_test.cpp
   LIBS staralgo::model)
 staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo::mapping)
+staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp LIBS staralgo::sched LABEL "unit;parallel")

@@ -59,8 +59,10 @@ void Arena::free_block(Block* b) noexcept {
 }
 
 void* Arena::allocate_slow(std::size_t bytes, std::size_t align) noexcept {
+  // Whole blocks (header included) are block_bytes_, so caps that are multiples of it fill up.
   const std::size_t need = bytes + align;
-  const std::size_t payload = need > block_bytes_ ? need : block_bytes_;
+  const std::size_t standard = block_bytes_ - sizeof(Block);
+  const std::size_t payload = need > standard ? need : standard;
   Block* b = new_block(payload);
   if (!b) return nullptr;
   b->next = head_;

@@ -30,7 +30,7 @@ TEST(Arena, CapIsNeverExceeded) {
   while (arena.allocate(512) != nullptr) got += 512;
   EXPECT_LE(arena.bytes_reserved(), arena.cap());
   EXPECT_GT(got, 4096u);
-  EXPECT_EQ(arena.allocate(16), nullptr);
+  EXPECT_EQ(arena.allocate(4096), nullptr);  // a small request may still fit the last block
 }
 
 TEST(Arena, ResetKeepsFirstBlockAndReusesIt) {

@@ -1,0 +1,51 @@
+// The game interface the search algorithms are written against: a two-player, zero-sum game
+// with durative moves, in OpenSpiel's shape (player to move, legal moves, apply, terminal,
+// value) but resolved statically through a C++20 concept.
+//
+// Durations: after a move time may not advance at once; `to_move` answers Player::kNone when
+// nobody may act, and `advance` moves time to the next decision point (or a frame limit).
+// Simultaneous decisions are sequentialised by the game itself (its to_move already applies the
+// first-mover rule), so the algorithms see alternating-or-repeating movers and must not assume
+// strict alternation. A joint action is one `Move`; `Moves` is the caller-owned buffer of the
+// choices of one player at one state. Values are for Player::kMax, in [-1, 1].
+//
+// Storage: nodes keep states and moves in arenas as raw bytes, so a game tells how many bytes a
+// state or move needs and copies it in and out (trivially destructible storage, no pointers).
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+
+#include "staralgo/core/rng.h"
+#include "staralgo/core/types.h"
+
+namespace staralgo::search {
+
+template <class G>
+concept DurativeGame = requires(const G& g, typename G::State& s, const typename G::State& cs, typename G::Moves& ms,
+                                const typename G::Moves& cms, typename G::Move& m, const typename G::Move& cm, Rng& rng,
+                                Frame f, std::uint64_t i, void* out, const void* in) {
+  { g.to_move(cs) } -> std::same_as<Player>;
+  { g.terminal(cs) } -> std::same_as<bool>;
+  { g.frame(cs) } -> std::same_as<Frame>;
+  g.advance(s, f);
+  g.moves(cs, Player::kMax, ms);
+  { g.move_count(cms) } -> std::same_as<std::uint64_t>;
+  g.decode(cms, i, m);
+  g.sample_uniform(cms, rng, m);
+  g.sample_policy(cs, cms, rng, m);   // the informed (prior) policy
+  g.most_probable(cs, cms, m);
+  g.apply(s, cms, cm);
+  { g.value(cs) } -> std::same_as<double>;
+  { g.move_hash(cm) } -> std::same_as<std::uint64_t>;
+  { g.state_bytes(cs) } -> std::same_as<std::size_t>;
+  g.store_state(cs, out);
+  g.load_state(in, s);
+  { g.move_bytes(cm) } -> std::same_as<std::size_t>;
+  g.store_move(cm, out);
+  g.load_move(in, m);
+  { g.state_key(cs) } -> std::same_as<std::uint64_t>;  // for matching observed states (tree reuse)
+};
+
+}  // namespace staralgo::search

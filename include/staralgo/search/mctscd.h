@@ -1,0 +1,103 @@
+// MCTSCD: Monte-Carlo Tree Search Considering Durations.
+//
+// Reference: A. Uriarte and S. Ontanon, "Game-Tree Search over High-Level Game States in RTS
+// Games", AIIDE 2014; the informed policies of "Improving MCTS Policies in StarCraft via
+// Probabilistic Models Learned from Replay Data", AIIDE 2016. Behaviour of the original library
+// in docs/algorithm notes (reference section 6).
+//
+// One iteration: from the root, select a child by the tree policy until a node with no visits,
+// a terminal node or max_depth; expand one child there (its state = parent state + the joint
+// action, time advanced to the next decision, single-option decisions applied at once); play out
+// with the default policy to `horizon_frames` past the root; back the value up, discounted by
+// time_discount^(elapsed/10), as seen by kMax. A node whose mover is kMin selects on -mean.
+// Durations: the mover of a node is whoever the game says decides there (the same player may
+// decide twice in a row); simultaneous decisions come sequentialised with the first mover
+// alternating along a path and kMax first at the root.
+//
+// Tree policies: UCB1 (mean + c sqrt(ln N / n)) with progressive widening (a new child while
+// children < pw_c * N^pw_alpha) whose new children are drawn from the prior; epsilon-greedy
+// (uniform exploration) and informed epsilon-greedy (exploration and first child from the prior),
+// the original's default. Final choice: most visits (ties: better mean), or best mean.
+//
+// Departures from the original: the root is always a kMax decision with all end frames >= now;
+// the budget is wall-clock and/or iterations; values never NaN; no duplicate children; exact
+// UCB1; trees reused across frames; root- and tree-parallel workers; arena storage.
+//
+// Parallel modes: root — one tree per worker (seeds root_seed + worker), merged at the root by
+// summing visits and values of equal moves; tree — one shared tree, lock-free (see node.h for the
+// memory-ordering contract). Iteration-capped runs are deterministic for 1 worker and for root
+// mode (each worker runs its share of the cap); tree mode is not.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "staralgo/core/budget.h"
+#include "staralgo/core/executor.h"
+#include "staralgo/core/types.h"
+#include "staralgo/search/search_stats.h"
+
+namespace staralgo::search {
+
+enum class TreePolicy : std::uint8_t { kUcb1, kEpsilonGreedy, kInformedEpsilonGreedy };
+enum class FinalChoice : std::uint8_t { kMostVisited, kBestMean };
+enum class ParallelMode : std::uint8_t { kRoot, kTree };
+
+struct MctscdParams {
+  TreePolicy tree_policy = TreePolicy::kInformedEpsilonGreedy;
+  double exploration_c = 0.5;        ///< UCB1 constant (values are in [-1, 1])
+  double epsilon = 0.2;              ///< exploration probability of the epsilon-greedy policies
+  double pw_c = 2.0;                 ///< progressive widening: children allowed = pw_c * N^pw_alpha
+  double pw_alpha = 0.5;
+  Frame horizon_frames = 2880;       ///< playouts stop this far past the root (2 min)
+  int max_depth = 10;                ///< tree depth cut (0 = none)
+  bool informed_playouts = true;     ///< playouts sample the prior (false: uniform)
+  double discount_per_10_frames = 0.999;
+  FinalChoice final_choice = FinalChoice::kMostVisited;
+  int threads = 1;                   ///< workers (capped by the executor's concurrency)
+  ParallelMode parallel = ParallelMode::kRoot;
+  int virtual_loss = 1;              ///< tree mode: losses added per in-flight visit
+  std::uint64_t seed = 1;
+  std::size_t memory_cap_bytes = std::size_t{256} << 20;  ///< all arenas together
+  bool reuse_tree = true;            ///< keep the subtree matching the next observed root
+  /// Throws InvalidArgument naming the bad field.
+  void validate() const;
+};
+
+template <class G>
+struct MctscdResult {
+  typename G::Move move{};       ///< the root decision (valid when has_move)
+  typename G::Moves root_moves{}; ///< the root's choices, to read `move`
+  bool has_move = false;
+  double value = 0;              ///< mean value of the chosen child (kMax's view)
+  std::uint64_t move_visits = 0;
+  SearchStats stats;
+};
+
+/// The search engine for one game type. Owns its trees (for reuse) and arenas; not thread-safe
+/// itself (one search at a time), uses up to params.threads workers of the executor.
+template <class G>
+class Mctscd {
+ public:
+  Mctscd(const G& game, MctscdParams params);
+  ~Mctscd();
+  Mctscd(const Mctscd&) = delete;
+  Mctscd& operator=(const Mctscd&) = delete;
+
+  /// Searches from `root` (a kMax decision; call the game's normalisation first) within
+  /// `budget` and returns the best root move found so far. Never throws; allocates only while
+  /// arenas warm up.
+  MctscdResult<G> search(const typename G::State& root, const SearchBudget& budget, Executor& executor) noexcept;
+  /// Drops every tree (the next search starts fresh).
+  void clear() noexcept;
+  const MctscdParams& params() const noexcept { return params_; }
+
+ private:
+  struct Impl;
+  const G* game_;
+  MctscdParams params_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace staralgo::search

@@ -1,0 +1,537 @@
+// MCTSCD implementation (see include/staralgo/search/mctscd.h). A template over the game,
+// instantiated for the StarCraft model in the planner layer (src/planner/search_instances.cpp)
+// and for the toy game in tests. No allocation, no locks and no exceptions inside search() once
+// the arenas are warm.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "staralgo/core/clock.h"
+#include "staralgo/core/rng.h"
+#include "staralgo/search/game.h"
+#include "staralgo/search/mctscd.h"
+#include "staralgo/search/node.h"
+
+namespace staralgo::search {
+
+template <class G>
+struct Mctscd<G>::Impl {
+  static constexpr int kMaxWorkers = 16;
+  static constexpr int kMaxPath = 256;
+  using State = typename G::State;
+  using Moves = typename G::Moves;
+  using Move = typename G::Move;
+
+  struct Worker {
+    Rng rng;
+    State state, scratch;
+    Moves moves;
+    Move move;
+    std::uint32_t path[kMaxPath];
+    std::uint64_t iterations = 0, playouts = 0;
+    int max_depth = 0;
+    bool capped = false, aborted = false;
+  };
+
+  const G& game;
+  const MctscdParams& params;
+  std::vector<std::unique_ptr<NodePool>> pools;
+  std::vector<std::unique_ptr<Worker>> workers;
+  // Root mode: roots[w] is worker w's tree; tree mode: roots[0] is the shared tree.
+  std::uint32_t roots[kMaxWorkers];
+  int tree_workers = 0;  // workers of the trees in `roots` (0: no tree)
+  ParallelMode trees_mode = ParallelMode::kRoot;  // parallel mode the trees were built in
+
+  // Per-search shared state.
+  std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> claimed{0};
+  SearchBudget budget;
+  Frame root_frame = 0, limit_frame = 0;
+  int n_workers = 1;
+
+  Impl(const G& g, const MctscdParams& p) : game(g), params(p) {
+    for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
+  }
+
+  static constexpr std::uint32_t kIndexMask = (1u << NodePool::kWorkerShift) - 1;
+  NodePool& pool_of(std::uint32_t h) noexcept { return *pools[h >> NodePool::kWorkerShift]; }
+  Node& node(std::uint32_t h) noexcept { return pool_of(h).node(h & kIndexMask); }
+  NodeData& data(std::uint32_t h) noexcept { return pool_of(h).data(h & kIndexMask); }
+
+  void ensure_workers(int n) {
+    while (static_cast<int>(pools.size()) < n) pools.push_back(std::make_unique<NodePool>(static_cast<int>(pools.size())));
+    while (static_cast<int>(workers.size()) < n) workers.push_back(std::make_unique<Worker>());
+  }
+
+  void reset_trees() noexcept {
+    for (auto& p : pools) p->reset();
+    for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
+    tree_workers = 0;
+  }
+
+  // Advances a state to the next real decision: time moves on while nobody may act, and a mover
+  // with a single joint action plays it at once. Returns the mover (kNone: a leaf).
+  Player settle(State& s, Moves& moves, Move& mv) const noexcept {
+    for (int guard = 0; guard < 10000; ++guard) {
+      if (game.terminal(s) || game.frame(s) >= limit_frame) return Player::kNone;
+      const Player p = game.to_move(s);
+      if (p == Player::kNone) {
+        game.advance(s, limit_frame);
+        continue;
+      }
+      game.moves(s, p, moves);
+      if (game.move_count(moves) != 1) return p;
+      game.decode(moves, 0, mv);
+      game.apply(s, moves, mv);
+    }
+    return Player::kNone;
+  }
+
+  std::uint32_t make_node(int w, const State& s, const Move* mv, Player player, int depth) noexcept {
+    const std::size_t ms = mv ? game.move_bytes(*mv) : 0, ss = game.state_bytes(s);
+    NodeData* d = nullptr;
+    const std::uint32_t h = pools[w]->allocate(ms + ss, d);
+    if (h == kNullNode) return kNullNode;
+    auto* bytes = const_cast<unsigned char*>(d->bytes);
+    if (mv) {
+      game.store_move(*mv, bytes);
+      d->move_hash = game.move_hash(*mv);
+    }
+    game.store_state(s, bytes + ms);
+    d->move_size = static_cast<std::uint16_t>(ms);
+    d->state_size = static_cast<std::uint32_t>(ss);
+    Node& n = node(h);
+    n.player = player;
+    n.depth = static_cast<std::uint8_t>(std::min(depth, 255));
+    return h;
+  }
+
+  std::uint32_t find_child(std::uint32_t parent, std::uint64_t hash) noexcept {
+    for (std::uint32_t c = node(parent).first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling)
+      if (data(c).move_hash == hash) return c;
+    return kNullNode;
+  }
+
+  // Creates the child for ws.move (the parent's state is in ws.state, its choices in ws.moves)
+  // and publishes it without duplicates; returns the child (existing or new), or kNullNode when
+  // the arena is full.
+  std::uint32_t expand(int w, std::uint32_t parent, Worker& ws) noexcept {
+    const std::uint64_t hash = game.move_hash(ws.move);
+    if (std::uint32_t c = find_child(parent, hash); c != kNullNode) return c;
+    ws.scratch = ws.state;
+    game.apply(ws.scratch, ws.moves, ws.move);
+    const Move keep = ws.move;
+    const Player p = settle(ws.scratch, ws.moves, ws.move);  // the parent's choices are not needed again
+    ws.move = keep;
+    const std::uint32_t h = make_node(w, ws.scratch, &keep, p, node(parent).depth + 1);
+    if (h == kNullNode) {
+      ws.capped = true;
+      return kNullNode;
+    }
+    Node& parent_node = node(parent);
+    std::uint32_t head = parent_node.first_child.load(std::memory_order_acquire);
+    for (;;) {
+      node(h).next_sibling = head;
+      if (parent_node.first_child.compare_exchange_weak(head, h, std::memory_order_release, std::memory_order_acquire)) break;
+      // Someone published first: use theirs if it is the same move (our arena slot is wasted).
+      for (std::uint32_t c = head; c != kNullNode; c = node(c).next_sibling)
+        if (data(c).move_hash == hash) return c;
+    }
+    parent_node.n_children.fetch_add(1, std::memory_order_relaxed);
+    return h;
+  }
+
+  // Mean for the player deciding at the parent; in-flight virtual losses count as losses.
+  double mean_for(const Node& c, Player mover) const noexcept {
+    const double n = c.visits.load(std::memory_order_relaxed), vl = c.vloss.load(std::memory_order_relaxed);
+    if (n + vl <= 0) return 0.0;
+    double v = c.value_sum.load(std::memory_order_relaxed);
+    if (mover == Player::kMin) v = -v;
+    return (v - vl) / (n + vl);
+  }
+
+  std::uint32_t best_child(std::uint32_t parent, bool ucb) noexcept {
+    const Node& p = node(parent);
+    const double n_parent =
+        std::max(1.0, static_cast<double>(p.visits.load(std::memory_order_relaxed)) + p.vloss.load(std::memory_order_relaxed));
+    const double log_n = std::log(n_parent);
+    std::uint32_t best = kNullNode;
+    double best_score = -1e300;
+    for (std::uint32_t c = p.first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
+      const Node& cn = node(c);
+      const double n = static_cast<double>(cn.visits.load(std::memory_order_relaxed)) + cn.vloss.load(std::memory_order_relaxed);
+      double score = mean_for(cn, p.player);
+      if (ucb) score = n <= 0 ? 1e9 : score + params.exploration_c * std::sqrt(log_n / n);
+      if (score > best_score) {
+        best_score = score;
+        best = c;
+      }
+    }
+    return best;
+  }
+
+  // The tree policy at `h` (its state in ws.state): an existing or new child, or kNullNode.
+  std::uint32_t select(int w, std::uint32_t h, Worker& ws) noexcept {
+    Node& n = node(h);
+    const std::uint32_t first = n.first_child.load(std::memory_order_acquire);
+    switch (params.tree_policy) {
+      case TreePolicy::kInformedEpsilonGreedy:
+      case TreePolicy::kEpsilonGreedy: {
+        const bool informed = params.tree_policy == TreePolicy::kInformedEpsilonGreedy;
+        if (first == kNullNode || ws.rng.uniform() < params.epsilon) {
+          game.moves(ws.state, n.player, ws.moves);
+          if (first == kNullNode && informed) game.most_probable(ws.state, ws.moves, ws.move);
+          else if (informed) game.sample_policy(ws.state, ws.moves, ws.rng, ws.move);
+          else game.sample_uniform(ws.moves, ws.rng, ws.move);
+          const std::uint32_t c = expand(w, h, ws);
+          if (c != kNullNode) return c;
+        }
+        return best_child(h, false);
+      }
+      case TreePolicy::kUcb1: {
+        const double visits = n.visits.load(std::memory_order_relaxed) + 1.0;
+        const double allowed = std::ceil(params.pw_c * std::pow(visits, params.pw_alpha));
+        const int children = n.n_children.load(std::memory_order_relaxed);
+        if (children < allowed) {
+          game.moves(ws.state, n.player, ws.moves);
+          if (static_cast<std::uint64_t>(children) < game.move_count(ws.moves)) {
+            // A move not tried yet: prior samples first, then uniform ones.
+            for (int attempt = 0; attempt < 8; ++attempt) {
+              if (attempt < 4) game.sample_policy(ws.state, ws.moves, ws.rng, ws.move);
+              else game.sample_uniform(ws.moves, ws.rng, ws.move);
+              if (find_child(h, game.move_hash(ws.move)) == kNullNode) {
+                const std::uint32_t c = expand(w, h, ws);
+                if (c != kNullNode) return c;
+                break;
+              }
+            }
+          }
+        }
+        return best_child(h, true);
+      }
+    }
+    return kNullNode;
+  }
+
+  bool should_abort(int w) noexcept {
+    if (stop.load(std::memory_order_relaxed)) return true;
+    if (w == 0 && budget.has_deadline() && now_ns() >= budget.deadline_ns) {
+      stop.store(true, std::memory_order_relaxed);
+      return true;
+    }
+    return false;
+  }
+
+  // Default-policy playout from ws.state; false when the deadline cut it short.
+  bool playout(int w, Worker& ws, double& value) noexcept {
+    State& s = ws.state;
+    for (int steps = 1; steps < 100000; ++steps) {
+      if (game.terminal(s) || game.frame(s) >= limit_frame) break;
+      const Player p = game.to_move(s);
+      if (p == Player::kNone) {
+        game.advance(s, limit_frame);
+        continue;
+      }
+      game.moves(s, p, ws.moves);
+      if (params.informed_playouts) game.sample_policy(s, ws.moves, ws.rng, ws.move);
+      else game.sample_uniform(ws.moves, ws.rng, ws.move);
+      game.apply(s, ws.moves, ws.move);
+      if ((steps & 7) == 0 && should_abort(w)) return false;
+    }
+    const Frame elapsed = game.frame(s) - root_frame;
+    value = game.value(s) * (elapsed > 0 ? std::pow(params.discount_per_10_frames, elapsed / 10.0) : 1.0);
+    ++ws.playouts;
+    return true;
+  }
+
+  // One iteration in the tree rooted at `root`; false when the deadline cut it short.
+  bool iterate(int w, std::uint32_t root, Worker& ws, bool tree_mode) noexcept {
+    int len = 0;
+    std::uint32_t h = root;
+    game.load_state(data(h).state(), ws.state);
+    const int vl = tree_mode ? params.virtual_loss : 0;
+    for (;;) {
+      ws.path[len++] = h;
+      Node& n = node(h);
+      if (vl) n.vloss.fetch_add(vl, std::memory_order_relaxed);
+      if (n.player == Player::kNone || len >= kMaxPath) break;
+      if (params.max_depth > 0 && n.depth >= params.max_depth) break;
+      if (h != root && n.visits.load(std::memory_order_relaxed) == 0) break;
+      const std::uint32_t c = select(w, h, ws);
+      if (c == kNullNode) break;
+      h = c;
+      game.load_state(data(h).state(), ws.state);
+    }
+    ws.max_depth = std::max(ws.max_depth, static_cast<int>(node(h).depth));
+    double value = 0;
+    const bool done = playout(w, ws, value);
+    for (int i = 0; i < len; ++i) {
+      Node& n = node(ws.path[i]);
+      if (done) {
+        n.value_sum.fetch_add(value, std::memory_order_relaxed);
+        n.visits.fetch_add(1, std::memory_order_relaxed);
+      }
+      if (vl) n.vloss.fetch_sub(vl, std::memory_order_relaxed);
+    }
+    return done;
+  }
+
+  void run_worker(int w) noexcept {
+    Worker& ws = *workers[w];
+    const bool tree_mode = params.parallel == ParallelMode::kTree && n_workers > 1;
+    const std::uint32_t root = tree_mode ? roots[0] : roots[w];
+    std::uint64_t share = 0;
+    if (budget.iterations && !tree_mode)
+      share = budget.iterations / n_workers + (static_cast<std::uint64_t>(w) < budget.iterations % n_workers ? 1 : 0);
+    // Worker 0 reads the clock every k iterations, k adapted so that a read comes every ~20 us
+    // (playouts read it every 8 steps too); the others watch the stop flag.
+    std::uint64_t k = 1, since = 0;
+    std::int64_t last = now_ns();
+    while (!stop.load(std::memory_order_relaxed)) {
+      if (budget.iterations) {
+        if (tree_mode) {
+          if (claimed.fetch_add(1, std::memory_order_relaxed) >= budget.iterations) break;
+        } else if (ws.iterations >= share) {
+          break;
+        }
+      }
+      if (!iterate(w, root, ws, tree_mode)) {
+        ws.aborted = true;
+        break;
+      }
+      ++ws.iterations;
+      if (w == 0 && budget.has_deadline() && ++since >= k) {
+        const std::int64_t t = now_ns();
+        if (t >= budget.deadline_ns) {
+          stop.store(true, std::memory_order_relaxed);
+          break;
+        }
+        const double per_iter = static_cast<double>(t - last) / static_cast<double>(since);
+        k = std::clamp<std::uint64_t>(static_cast<std::uint64_t>(20000.0 / std::max(per_iter, 1.0)), 1, 1024);
+        last = t;
+        since = 0;
+      }
+    }
+  }
+
+  // Finds below `old_root` (depth <= 4) a kMax decision whose state matches `key`.
+  std::uint32_t match(std::uint32_t old_root, std::uint64_t key, State& tmp) noexcept {
+    std::uint32_t stack[1024];
+    int sp = 0;
+    for (std::uint32_t c = node(old_root).first_child.load(std::memory_order_acquire); c != kNullNode && sp < 1024; c = node(c).next_sibling)
+      stack[sp++] = c;
+    std::uint32_t best = kNullNode, best_visits = 0;
+    const int root_depth = node(old_root).depth;
+    while (sp > 0) {
+      const std::uint32_t h = stack[--sp];
+      Node& n = node(h);
+      const std::uint32_t v = n.visits.load(std::memory_order_relaxed);
+      if (n.player == Player::kMax && v > best_visits) {
+        game.load_state(data(h).state(), tmp);
+        if (game.state_key(tmp) == key) {
+          best = h;
+          best_visits = v;
+        }
+      }
+      if (n.depth - root_depth < 4)
+        for (std::uint32_t c = n.first_child.load(std::memory_order_acquire); c != kNullNode && sp < 1024; c = node(c).next_sibling)
+          stack[sp++] = c;
+    }
+    return best;
+  }
+
+  std::uint64_t subtree_size(std::uint32_t root) noexcept {
+    std::uint64_t count = 0;
+    std::uint32_t stack[1024];
+    int sp = 0;
+    stack[sp++] = root;
+    while (sp > 0) {
+      const std::uint32_t h = stack[--sp];
+      ++count;
+      for (std::uint32_t c = node(h).first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
+        if (sp < 1024) stack[sp++] = c;
+        else ++count;  // very wide trees: count without descending
+      }
+    }
+    return count;
+  }
+};
+
+template <class G>
+Mctscd<G>::Mctscd(const G& game, MctscdParams params) : game_(&game), params_(params) {
+  params_.validate();
+  impl_ = std::make_unique<Impl>(*game_, params_);
+  impl_->ensure_workers(std::min(params_.threads, Impl::kMaxWorkers));
+}
+
+template <class G>
+Mctscd<G>::~Mctscd() = default;
+
+template <class G>
+void Mctscd<G>::clear() noexcept {
+  impl_->reset_trees();
+}
+
+template <class G>
+MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const SearchBudget& budget, Executor& executor) noexcept {
+  Impl& im = *impl_;
+  const G& game = *game_;
+  const Stopwatch clock;
+  MctscdResult<G> result;
+  const int n = std::max(1, std::min({params_.threads, executor.concurrency(), Impl::kMaxWorkers, static_cast<int>(im.workers.size())}));
+  const bool tree_mode = params_.parallel == ParallelMode::kTree && n > 1;
+  im.n_workers = n;
+  im.budget = budget;
+  im.stop.store(false, std::memory_order_relaxed);
+  im.claimed.store(0, std::memory_order_relaxed);
+  im.root_frame = game.frame(root_state);
+  im.limit_frame = frame_add(im.root_frame, params_.horizon_frames);
+  result.stats.workers = n;
+
+  // The root: answer at once when the game is over or there is nothing to choose.
+  typename Impl::Worker& w0 = *im.workers[0];
+  w0.state = root_state;
+  if (!game.terminal(w0.state) && game.to_move(w0.state) == Player::kNone) game.advance(w0.state, im.limit_frame);
+  const Player root_player = game.terminal(w0.state) ? Player::kNone : game.to_move(w0.state);
+  if (root_player == Player::kNone) {
+    result.stats.elapsed_us = clock.elapsed_us();
+    return result;
+  }
+  game.moves(w0.state, root_player, result.root_moves);
+  if (game.move_count(result.root_moves) <= 1) {
+    game.decode(result.root_moves, 0, result.move);
+    result.has_move = true;
+    result.stats.elapsed_us = clock.elapsed_us();
+    return result;
+  }
+
+  // Trees: reuse the subtree matching the new root when the layout is unchanged, else start fresh.
+  const std::size_t cap_per_worker = std::max<std::size_t>(params_.memory_cap_bytes / n, std::size_t{1} << 20);
+  std::size_t used = 0;
+  for (auto& p : im.pools) used += p->bytes_reserved();
+  const int trees = tree_mode ? 1 : n;
+  const bool can_reuse = params_.reuse_tree && im.tree_workers == n && im.trees_mode == params_.parallel &&
+                         used < params_.memory_cap_bytes / 2;
+  const std::uint64_t key = game.state_key(w0.state);
+  std::uint32_t new_roots[Impl::kMaxWorkers];
+  bool reuse = can_reuse;
+  for (int t = 0; t < trees && reuse; ++t) {
+    new_roots[t] = im.roots[t] == kNullNode ? kNullNode : im.match(im.roots[t], key, w0.scratch);
+    reuse = new_roots[t] != kNullNode;
+  }
+  for (int w = 0; w < n; ++w) {
+    im.pools[w]->set_cap(cap_per_worker);
+    auto& ws = *im.workers[w];
+    ws.rng.reseed(params_.seed, static_cast<std::uint64_t>(w));
+    ws.iterations = ws.playouts = 0;
+    ws.max_depth = 0;
+    ws.capped = ws.aborted = false;
+  }
+  if (reuse) {
+    for (int t = 0; t < trees && reuse; ++t) {
+      // The matched node takes the observed state; its children stay, as approximations.
+      NodeData& d = im.data(new_roots[t]);
+      const std::size_t ss = game.state_bytes(w0.state);
+      unsigned char* bytes = im.pool_of(new_roots[t]).bytes(d.move_size + ss);
+      if (!bytes) {
+        reuse = false;
+        break;
+      }
+      std::copy(d.bytes, d.bytes + d.move_size, bytes);
+      game.store_state(w0.state, bytes + d.move_size);
+      d.bytes = bytes;
+      d.state_size = static_cast<std::uint32_t>(ss);
+      im.roots[t] = new_roots[t];
+      result.stats.reused_nodes += im.subtree_size(new_roots[t]) - 1;
+    }
+  }
+  if (!reuse) {
+    im.reset_trees();
+    result.stats.reused_nodes = 0;
+    for (int t = 0; t < trees; ++t) im.roots[t] = im.make_node(t, w0.state, nullptr, root_player, 0);
+  }
+  im.tree_workers = n;
+  im.trees_mode = params_.parallel;
+  // Depth is measured from the current root.
+  const int depth_base = im.roots[0] != kNullNode ? im.node(im.roots[0]).depth : 0;
+
+  // Run the workers (worker 0 on this thread).
+  struct Body final : Executor::Task {
+    Impl* impl = nullptr;
+    void run(int index) noexcept override { impl->run_worker(index); }
+  } body;
+  body.impl = &im;
+  bool roots_ok = true;
+  for (int t = 0; t < trees; ++t) roots_ok &= im.roots[t] != kNullNode;
+  if (roots_ok) {
+    if (n == 1) body.run(0);
+    else executor.run(n, body);
+  }
+
+  // Merge the root children of every tree by move.
+  struct Entry {
+    std::uint64_t hash;
+    std::uint64_t visits;
+    double sum;
+    std::uint32_t handle;
+  };
+  Entry entries[512];
+  int ne = 0;
+  for (int t = 0; t < trees && roots_ok; ++t)
+    for (std::uint32_t c = im.node(im.roots[t]).first_child.load(std::memory_order_acquire); c != kNullNode; c = im.node(c).next_sibling) {
+      const std::uint64_t hsh = im.data(c).move_hash;
+      int k = 0;
+      while (k < ne && entries[k].hash != hsh) ++k;
+      if (k == ne) {
+        if (ne == 512) continue;
+        entries[ne++] = Entry{hsh, 0, 0.0, c};
+      }
+      entries[k].visits += im.node(c).visits.load(std::memory_order_relaxed);
+      entries[k].sum += im.node(c).value_sum.load(std::memory_order_relaxed);
+    }
+  int best = -1;
+  for (int k = 0; k < ne; ++k) {
+    if (entries[k].visits == 0) continue;
+    if (best < 0) {
+      best = k;
+      continue;
+    }
+    const double mean = entries[k].sum / entries[k].visits, best_mean = entries[best].sum / entries[best].visits;
+    const bool better = params_.final_choice == FinalChoice::kMostVisited
+                            ? (entries[k].visits > entries[best].visits || (entries[k].visits == entries[best].visits && mean > best_mean))
+                            : mean > best_mean;
+    if (better) best = k;
+  }
+  if (best >= 0) {
+    game.load_move(im.data(entries[best].handle).move(), result.move);
+    result.value = entries[best].sum / static_cast<double>(entries[best].visits);
+    result.move_visits = entries[best].visits;
+  } else {
+    game.most_probable(w0.state, result.root_moves, result.move);  // no iteration finished in time
+  }
+  result.has_move = true;
+
+  auto& st = result.stats;
+  st.worker_iterations.assign(static_cast<std::size_t>(n), 0);
+  for (int w = 0; w < n; ++w) {
+    const auto& ws = *im.workers[w];
+    st.iterations += ws.iterations;
+    st.playouts += ws.playouts;
+    st.worker_iterations[w] = ws.iterations;
+    st.max_depth = std::max(st.max_depth, ws.max_depth - depth_base);
+    st.memory_capped |= ws.capped;
+    st.aborted_iteration |= ws.aborted;
+  }
+  for (auto& p : im.pools) {
+    st.nodes += p->count();
+    st.arena_bytes += p->bytes_reserved();
+  }
+  st.elapsed_us = clock.elapsed_us();
+  return result;
+}
+
+}  // namespace staralgo::search

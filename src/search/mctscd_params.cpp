@@ -1,0 +1,27 @@
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "staralgo/core/error.h"
+#include "staralgo/search/mctscd.h"
+
+namespace staralgo::search {
+
+void MctscdParams::validate() const {
+  auto bad = [](const char* field, auto value, const char* why) {
+    throw InvalidArgument(fmt::format("MctscdParams.{} = {}: {}", field, value, why));
+  };
+  if (!(exploration_c >= 0) || !std::isfinite(exploration_c)) bad("exploration_c", exploration_c, "must be finite and >= 0");
+  if (!(epsilon >= 0 && epsilon <= 1)) bad("epsilon", epsilon, "must be in [0, 1]");
+  if (!(pw_c > 0) || !std::isfinite(pw_c)) bad("pw_c", pw_c, "must be finite and > 0");
+  if (!(pw_alpha > 0 && pw_alpha <= 1)) bad("pw_alpha", pw_alpha, "must be in (0, 1]");
+  if (horizon_frames < 1) bad("horizon_frames", horizon_frames, "must be >= 1");
+  if (max_depth < 0 || max_depth > 250) bad("max_depth", max_depth, "must be in 0..250");
+  if (!(discount_per_10_frames > 0 && discount_per_10_frames <= 1))
+    bad("discount_per_10_frames", discount_per_10_frames, "must be in (0, 1]");
+  if (threads < 1 || threads > 16) bad("threads", threads, "must be in 1..16");
+  if (virtual_loss < 0 || virtual_loss > 100) bad("virtual_loss", virtual_loss, "must be in 0..100");
+  if (memory_cap_bytes < (std::size_t{1} << 20)) bad("memory_cap_bytes", memory_cap_bytes, "must be at least 1 MiB");
+}
+
+}  // namespace staralgo::search

@@ -1,0 +1,196 @@
+// MCTSCD on the toy durative game: convergence to the proven best move, determinism, budgets.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "search/mctscd_impl.h"
+#include "staralgo/core/error.h"
+#include "staralgo/sched/executors.h"
+#include "toy/toy_game.h"
+
+namespace staralgo::search {
+template class Mctscd<test::ToyGame>;
+static_assert(DurativeGame<test::ToyGame>);
+
+namespace {
+
+using test::ToyGame;
+using test::ToyState;
+
+ToyState pile(int stones) {
+  ToyState s;
+  s.stones = stones;
+  return s;
+}
+
+// The unique optimal first move of a pile, or 0 when there is none.
+int optimal_take(const ToyGame& g, int stones, Frame limit) {
+  int best = 0, winners = 0;
+  for (int k = 1; k <= std::min(3, stones); ++k) {
+    ToyState s = pile(stones);
+    test::ToyMoves m;
+    g.moves(s, Player::kMax, m);
+    g.apply(s, m, test::ToyMove{static_cast<std::uint8_t>(k)});
+    if (test::toy_minimax(g, s, limit) > 0.5) {
+      best = k;
+      ++winners;
+    }
+  }
+  return winners == 1 ? best : 0;
+}
+
+MctscdParams toy_params() {
+  MctscdParams p;
+  p.tree_policy = TreePolicy::kUcb1;
+  p.exploration_c = 1.0;
+  p.horizon_frames = 200;
+  p.max_depth = 0;
+  p.discount_per_10_frames = 1.0;
+  p.pw_c = 4;
+  p.informed_playouts = false;
+  return p;
+}
+
+TEST(MctscdToy, ConvergesToTheProvenBestMove) {
+  const ToyGame g;
+  int checked = 0;
+  for (int stones = 4; stones <= 12; ++stones) {
+    const int want = optimal_take(g, stones, 200);
+    if (want == 0) continue;
+    for (auto policy : {TreePolicy::kUcb1, TreePolicy::kEpsilonGreedy}) {
+      MctscdParams p = toy_params();
+      p.tree_policy = policy;
+      p.epsilon = 0.3;
+      Mctscd<ToyGame> mcts(g, p);
+      InlineExecutor ex;
+      const auto r = mcts.search(pile(stones), SearchBudget::capped(20000), ex);
+      ASSERT_TRUE(r.has_move);
+      EXPECT_EQ(r.move.take, want) << "stones " << stones << " policy " << static_cast<int>(policy);
+      EXPECT_GT(r.value, 0.3);
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
+TEST(MctscdToy, IterationCappedRunsAreDeterministic) {
+  const ToyGame g;
+  for (int threads : {1, 2}) {
+    MctscdParams p = toy_params();
+    p.threads = threads;
+    p.parallel = ParallelMode::kRoot;
+    p.reuse_tree = false;
+    auto ex = sched::make_executor(threads, sched::Backend::kThreads);
+    Mctscd<ToyGame> a(g, p), b(g, p);
+    const auto ra = a.search(pile(11), SearchBudget::capped(3000), *ex);
+    const auto rb = b.search(pile(11), SearchBudget::capped(3000), *ex);
+    EXPECT_EQ(ra.move.take, rb.move.take);
+    EXPECT_EQ(ra.move_visits, rb.move_visits);
+    EXPECT_EQ(ra.stats.nodes, rb.stats.nodes);
+    EXPECT_DOUBLE_EQ(ra.value, rb.value);
+    EXPECT_EQ(ra.stats.iterations, 3000u);
+    EXPECT_EQ(ra.stats.worker_iterations.size(), static_cast<std::size_t>(threads));
+  }
+}
+
+TEST(MctscdToy, TerminalAndSingleChoiceRootsReturnAtOnce) {
+  const ToyGame g;
+  Mctscd<ToyGame> mcts(g, toy_params());
+  InlineExecutor ex;
+  const auto done = mcts.search(pile(0), SearchBudget::capped(1000), ex);
+  EXPECT_FALSE(done.has_move);
+  EXPECT_EQ(done.stats.iterations, 0u);
+  const auto one = mcts.search(pile(1), SearchBudget::capped(1000), ex);
+  EXPECT_TRUE(one.has_move);
+  EXPECT_EQ(one.move.take, 1);
+  EXPECT_EQ(one.stats.iterations, 0u);
+}
+
+TEST(MctscdToy, DeadlineIsHonouredLoosely) {
+  const ToyGame g;
+  MctscdParams p = toy_params();
+  p.threads = 2;
+  for (auto mode : {ParallelMode::kRoot, ParallelMode::kTree}) {
+    p.parallel = mode;
+    Mctscd<ToyGame> mcts(g, p);
+    auto ex = sched::make_executor(2);
+    const auto t0 = now_ns();
+    const auto r = mcts.search(pile(40), SearchBudget::millis(20), *ex);
+    const double ms = (now_ns() - t0) / 1e6;
+    EXPECT_TRUE(r.has_move);
+    EXPECT_GT(r.stats.iterations, 0u);
+    EXPECT_LT(ms, 20 + 500);  // generous: this machine is shared
+  }
+}
+
+TEST(MctscdToy, TreeParallelFindsTheBestMoveToo) {
+  const ToyGame g;
+  MctscdParams p = toy_params();
+  p.threads = 2;
+  p.parallel = ParallelMode::kTree;
+  Mctscd<ToyGame> mcts(g, p);
+  auto ex = sched::make_executor(2);
+  int stones = 6, want = 0;
+  while ((want = optimal_take(g, stones, 200)) == 0) ++stones;
+  const auto r = mcts.search(pile(stones), SearchBudget::capped(30000), *ex);
+  EXPECT_EQ(r.move.take, want);
+  EXPECT_GE(r.stats.iterations, 29990u);  // every claimed iteration ran
+}
+
+TEST(MctscdToy, MemoryCapHolds) {
+  const ToyGame g;
+  MctscdParams p = toy_params();
+  p.memory_cap_bytes = std::size_t{1} << 20;
+  p.pw_c = 50;
+  Mctscd<ToyGame> mcts(g, p);
+  InlineExecutor ex;
+  const auto r = mcts.search(pile(200), SearchBudget::capped(60000), ex);
+  EXPECT_TRUE(r.has_move);
+  EXPECT_LE(r.stats.arena_bytes, std::size_t{1} << 20);
+  EXPECT_TRUE(r.stats.memory_capped);
+  EXPECT_EQ(r.stats.iterations, 60000u);  // statistics keep being refined
+}
+
+TEST(MctscdToy, TreeReuseKeepsTheMatchingSubtree) {
+  const ToyGame g;
+  MctscdParams p = toy_params();
+  Mctscd<ToyGame> mcts(g, p);
+  InlineExecutor ex;
+  const auto first = mcts.search(pile(10), SearchBudget::capped(5000), ex);
+  // Play our move and an enemy reply, then search again from the resulting state.
+  ToyState s = pile(10);
+  test::ToyMoves m;
+  g.moves(s, Player::kMax, m);
+  g.apply(s, m, first.move);
+  // The enemy replies 1 whenever it may; time runs until we decide again.
+  for (int guard = 0; guard < 20 && g.to_move(s) != Player::kMax && !g.terminal(s); ++guard) {
+    if (g.to_move(s) == Player::kNone) {
+      g.advance(s, 1000);
+      continue;
+    }
+    g.moves(s, Player::kMin, m);
+    g.apply(s, m, test::ToyMove{1});
+  }
+  ASSERT_EQ(g.to_move(s), Player::kMax);
+  const auto second = mcts.search(s, SearchBudget::capped(100), ex);
+  EXPECT_GT(second.stats.reused_nodes, 0u);
+  MctscdParams fresh = p;
+  fresh.reuse_tree = false;
+  Mctscd<ToyGame> other(g, fresh);
+  other.search(pile(10), SearchBudget::capped(5000), ex);
+  EXPECT_EQ(other.search(s, SearchBudget::capped(100), ex).stats.reused_nodes, 0u);
+}
+
+TEST(MctscdToy, ParamsValidateNamesTheField) {
+  MctscdParams p;
+  p.epsilon = 2;
+  try {
+    p.validate();
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("epsilon"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace staralgo::search
