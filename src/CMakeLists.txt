@@ -52,7 +52,7 @@ add_library(staralgo::mapping ALIAS staralgo_mapping)
 target_link_libraries(staralgo_mapping PUBLIC staralgo_model PRIVATE staralgo_warnings fmt::fmt)
 
 # ---- search: algorithms against the DurativeGame concept (no StarCraft) ----------------------
-add_library(staralgo_search STATIC search/mctscd_params.cpp)
+add_library(staralgo_search STATIC search/mctscd_params.cpp search/negamax_params.cpp)
 add_library(staralgo::search ALIAS staralgo_search)
 target_link_libraries(staralgo_search PUBLIC staralgo_core PRIVATE staralgo_warnings fmt::fmt)
 

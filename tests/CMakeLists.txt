@@ -22,4 +22,4 @@ staralgo_test(model_tests
           model/action_test.cpp
   LIBS staralgo::model)
 staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo::mapping)
-staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp LIBS staralgo::sched LABEL "unit;parallel")
+staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/negamax_toy_test.cpp LIBS staralgo::sched LABEL "unit;parallel")

@@ -78,6 +78,13 @@ class ToyGame {
   std::size_t move_bytes(const Move&) const noexcept { return 1; }
   void store_move(const Move& m, void* out) const noexcept { *static_cast<std::uint8_t*>(out) = m.take; }
   void load_move(const void* in, Move& m) const noexcept { m.take = *static_cast<const std::uint8_t*>(in); }
+  std::uint64_t state_hash(const State& s) const noexcept {
+    std::uint64_t h = static_cast<std::uint64_t>(s.stones) * 0x9E3779B97F4A7C15ull;
+    h ^= (static_cast<std::uint64_t>(s.frame) << 20) ^ (static_cast<std::uint64_t>(s.ready[0]) << 36) ^
+         (static_cast<std::uint64_t>(s.ready[1]) << 48) ^ (static_cast<std::uint64_t>(s.first) << 8) ^
+         static_cast<std::uint64_t>(s.last_taker);
+    return h * 0xff51afd7ed558ccdull ^ (h >> 29);
+  }
   std::uint64_t state_key(const State& s) const noexcept {
     return static_cast<std::uint64_t>(s.stones) * 1000003u + static_cast<std::uint64_t>(s.ready[0] - s.frame) * 101 +
            static_cast<std::uint64_t>(s.ready[1] - s.frame);

@@ -88,6 +88,12 @@ class RtsGame {
     m.n = p[0];
     std::memcpy(m.pick, p + 1, static_cast<std::size_t>(m.n));
   }
+  /// Exact content hash of a canonical copy (group order does not matter).
+  std::uint64_t state_hash(const State& s) const noexcept {
+    State c = s;
+    c.canonicalize();
+    return c.hash();
+  }
   /// What must match for an observed state to reuse a searched node: frame-independent
   /// composition (player, type, count, region) of every group, order-independent.
   std::uint64_t state_key(const State& s) const noexcept {

@@ -45,7 +45,8 @@ concept DurativeGame = requires(const G& g, typename G::State& s, const typename
   { g.move_bytes(cm) } -> std::same_as<std::size_t>;
   g.store_move(cm, out);
   g.load_move(in, m);
-  { g.state_key(cs) } -> std::same_as<std::uint64_t>;  // for matching observed states (tree reuse)
+  { g.state_key(cs) } -> std::same_as<std::uint64_t>;   // for matching observed states (tree reuse)
+  { g.state_hash(cs) } -> std::same_as<std::uint64_t>;  // exact content hash (transposition table)
 };
 
 }  // namespace staralgo::search

@@ -1,0 +1,283 @@
+// Negamax / ABCD implementation (see include/staralgo/search/negamax.h). A template over the
+// game, instantiated for the StarCraft model in the planner layer and for the toy game in tests.
+// Per-depth frames (state, choices, candidates) are allocated once per search object, so the
+// recursion allocates nothing and needs little stack.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "staralgo/core/clock.h"
+#include "staralgo/core/rng.h"
+#include "staralgo/search/game.h"
+#include "staralgo/search/negamax.h"
+
+namespace staralgo::search {
+
+/// A transposition-table entry: 16 bytes.
+struct TtEntry {
+  std::uint64_t key = 0;
+  float value = 0;
+  std::int8_t depth = -1;
+  std::uint8_t bound = 0;  // 0 exact, 1 lower, 2 upper
+  std::uint8_t move = 0xFF;
+  std::uint8_t generation = 0;
+};
+static_assert(sizeof(TtEntry) == 16, "TT entries must stay 16 bytes");
+
+template <class G>
+struct Negamax<G>::Impl {
+  static constexpr int kMaxChildren = 32;
+  using State = typename G::State;
+  using Moves = typename G::Moves;
+  using Move = typename G::Move;
+
+  struct Level {
+    State state;
+    Moves moves;
+    Move cand[kMaxChildren];
+    std::uint64_t cand_hash[kMaxChildren];
+    int n = 0;
+  };
+
+  const G& game;
+  const NegamaxParams& p;
+  std::vector<std::unique_ptr<Level>> levels;
+  std::vector<TtEntry> tt;
+  std::uint8_t generation = 0;
+  Move scratch_move{};
+
+  // Per search.
+  SearchBudget budget;
+  Frame root_frame = 0, limit = 0;
+  std::uint64_t nodes = 0, tt_hits = 0;
+  bool stop = false, cut_by_depth = false;
+
+  Impl(const G& g, const NegamaxParams& params) : game(g), p(params) {
+    levels.resize(static_cast<std::size_t>(p.max_depth) + 2);
+    for (auto& l : levels) l = std::make_unique<Level>();
+    if (p.use_tt) tt.resize(std::size_t{1} << p.tt_bits);
+  }
+
+  bool out_of_budget() noexcept {
+    if (stop) return true;
+    if (budget.iterations && nodes >= budget.iterations) stop = true;
+    else if (budget.has_deadline() && now_ns() >= budget.deadline_ns) stop = true;
+    return stop;
+  }
+
+  // Time moves on while nobody may act; single options are played at once.
+  void settle(State& s, Moves& moves, Move& mv) const noexcept {
+    for (int guard = 0; guard < 10000; ++guard) {
+      if (game.terminal(s) || game.frame(s) >= limit) return;
+      const Player q = game.to_move(s);
+      if (q == Player::kNone) {
+        game.advance(s, limit);
+        continue;
+      }
+      game.moves(s, q, moves);
+      if (game.move_count(moves) != 1) return;
+      game.decode(moves, 0, mv);
+      game.apply(s, moves, mv);
+    }
+  }
+
+  double leaf_value(State& s, Level& scratch) noexcept {
+    if (p.playout_frames > 0 && !game.terminal(s)) {
+      const Frame end = std::min(limit, frame_add(game.frame(s), p.playout_frames));
+      for (int guard = 0; guard < 100000 && !game.terminal(s) && game.frame(s) < end; ++guard) {
+        const Player q = game.to_move(s);
+        if (q == Player::kNone) {
+          game.advance(s, end);
+          continue;
+        }
+        game.moves(s, q, scratch.moves);
+        game.most_probable(s, scratch.moves, scratch_move);
+        game.apply(s, scratch.moves, scratch_move);
+      }
+    }
+    const Frame elapsed = game.frame(s) - root_frame;
+    return game.value(s) * (elapsed > 0 ? std::pow(p.discount_per_10_frames, elapsed / 10.0) : 1.0);
+  }
+
+  // The deterministic candidate list of level `l`'s state (mover q).
+  void candidates(Level& L, Player q) noexcept {
+    game.moves(L.state, q, L.moves);
+    const std::uint64_t total = game.move_count(L.moves);
+    const int k = std::min(p.max_children, kMaxChildren);
+    L.n = 0;
+    if (total <= static_cast<std::uint64_t>(k)) {
+      for (std::uint64_t i = 0; i < total; ++i) {
+        game.decode(L.moves, i, L.cand[L.n]);
+        L.cand_hash[L.n] = game.move_hash(L.cand[L.n]);
+        ++L.n;
+      }
+      return;
+    }
+    Rng rng(p.seed ^ game.state_hash(L.state));
+    game.most_probable(L.state, L.moves, L.cand[0]);
+    L.cand_hash[0] = game.move_hash(L.cand[0]);
+    L.n = 1;
+    for (int attempt = 0; attempt < 8 * k && L.n < k; ++attempt) {
+      Move& m = L.cand[L.n];
+      if (attempt < 6 * k) game.sample_policy(L.state, L.moves, rng, m);
+      else game.sample_uniform(L.moves, rng, m);
+      const std::uint64_t h = game.move_hash(m);
+      bool dup = false;
+      for (int i = 0; i < L.n && !dup; ++i) dup = L.cand_hash[i] == h;
+      if (!dup) L.cand_hash[L.n++] = h;
+    }
+  }
+
+  TtEntry* probe(std::uint64_t key) noexcept { return tt.empty() ? nullptr : &tt[key & (tt.size() - 1)]; }
+
+  // Minimax value (kMax's view) of levels[level].state, searched `depth` more decisions.
+  // `best_index` receives the best candidate's index at this level (root use).
+  double alphabeta(int level, int depth, double alpha, double beta, int* best_index) noexcept {
+    ++nodes;
+    Level& L = *levels[level];
+    State& s = L.state;
+    if (game.terminal(s) || game.frame(s) >= limit) return leaf_value(s, *levels[level + 1]);
+    if (depth == 0) {
+      cut_by_depth = true;
+      return leaf_value(s, *levels[level + 1]);
+    }
+    if (out_of_budget()) return 0;
+    const Player q = game.to_move(s);
+    const double alpha0 = alpha, beta0 = beta;
+    std::uint64_t key = 0;
+    int tt_move = -1;
+    if (p.use_tt) {
+      key = game.state_hash(s) ^ (static_cast<std::uint64_t>(q) << 62);
+      TtEntry* e = probe(key);
+      if (e && e->key == key && e->depth >= 0) {
+        tt_move = e->move == 0xFF ? -1 : e->move;
+        // Cutoffs only from the same remaining depth: the value stays the fixed-depth value.
+        if (e->depth == depth && level > 0) {
+          const double v = e->value;
+          if (e->bound == 0 || (e->bound == 1 && v >= beta) || (e->bound == 2 && v <= alpha)) {
+            ++tt_hits;
+            if (e->bound == 0 || p.alpha_beta) return v;
+          }
+        }
+      }
+    }
+    candidates(L, q);
+    int order[kMaxChildren] = {0};
+    int no = 0;
+    if (tt_move >= 0 && tt_move < L.n) order[no++] = tt_move;
+    for (int i = 0; i < L.n; ++i)
+      if (i != tt_move) order[no++] = i;
+    const bool maxing = q == Player::kMax;
+    double best = maxing ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    int best_i = order[0];
+    Level& C = *levels[level + 1];
+    for (int k = 0; k < no; ++k) {
+      const int i = order[k];
+      C.state = s;
+      game.apply(C.state, L.moves, L.cand[i]);
+      settle(C.state, C.moves, scratch_move);
+      const double v = alphabeta(level + 1, depth - 1, alpha, beta, nullptr);
+      if (stop) {
+        if (best_index && k > 0) *best_index = best_i;  // the partial result, for the root
+        return best;
+      }
+      if (maxing ? v > best : v < best) {
+        best = v;
+        best_i = i;
+        if (best_index) *best_index = best_i;
+      }
+      if (maxing) alpha = std::max(alpha, v);
+      else beta = std::min(beta, v);
+      if (p.alpha_beta && alpha >= beta) break;
+    }
+    if (best_index) *best_index = best_i;
+    if (p.use_tt) {
+      TtEntry* e = probe(key);
+      if (e && (e->generation != generation || depth >= e->depth || e->key == key)) {
+        e->key = key;
+        e->value = static_cast<float>(best);
+        e->depth = static_cast<std::int8_t>(std::min(depth, 127));
+        e->bound = best <= alpha0 ? 2 : (best >= beta0 ? 1 : 0);
+        e->move = static_cast<std::uint8_t>(best_i);
+        e->generation = generation;
+      }
+    }
+    return best;
+  }
+};
+
+template <class G>
+Negamax<G>::Negamax(const G& game, NegamaxParams params) : game_(&game), params_(params) {
+  params_.validate();
+  impl_ = std::make_unique<Impl>(*game_, params_);
+}
+
+template <class G>
+Negamax<G>::~Negamax() = default;
+
+template <class G>
+NegamaxResult<G> Negamax<G>::search(const typename G::State& root, const SearchBudget& budget) noexcept {
+  Impl& im = *impl_;
+  const G& game = *game_;
+  const Stopwatch clock;
+  NegamaxResult<G> result;
+  im.budget = budget;
+  im.stop = false;
+  im.nodes = im.tt_hits = 0;
+  ++im.generation;
+  im.root_frame = game.frame(root);
+  im.limit = frame_add(im.root_frame, params_.horizon_frames);
+  auto& L0 = *im.levels[0];
+  L0.state = root;
+  if (!game.terminal(L0.state) && game.to_move(L0.state) == Player::kNone) game.advance(L0.state, im.limit);
+  const Player q = game.terminal(L0.state) ? Player::kNone : game.to_move(L0.state);
+  if (q != Player::kNone) {
+    game.moves(L0.state, q, result.root_moves);
+    if (game.move_count(result.root_moves) == 1) {
+      game.decode(result.root_moves, 0, result.move);
+      result.has_move = true;
+    }
+  }
+  if (q != Player::kNone && !result.has_move) {
+    const int first = params_.iterative_deepening ? 1 : params_.max_depth;
+    for (int d = first; d <= params_.max_depth; ++d) {
+      im.cut_by_depth = false;
+      int best = -1;
+      L0.state = root;
+      if (game.to_move(L0.state) == Player::kNone) game.advance(L0.state, im.limit);
+      const double v = im.alphabeta(0, d, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), &best);
+      if (im.stop) {
+        // The depth in progress counts once its principal move was searched and beaten.
+        if (best >= 0 && result.has_move && im.levels[0]->cand_hash[best] != game.move_hash(result.move)) {
+          result.move = im.levels[0]->cand[best];
+        } else if (!result.has_move && best >= 0) {
+          result.move = im.levels[0]->cand[best];
+          result.has_move = true;
+        }
+        break;
+      }
+      result.move = im.levels[0]->cand[best];
+      result.has_move = true;
+      result.value = v;
+      result.depth = d;
+      if (!im.cut_by_depth) break;  // the whole tree fits: deeper iterations change nothing
+    }
+    if (!result.has_move) {
+      game.most_probable(L0.state, result.root_moves, result.move);  // stopped before depth 1 ended
+      result.has_move = true;
+    }
+  }
+  result.stats.iterations = im.nodes;
+  result.stats.nodes = im.nodes;
+  result.stats.tt_hits = im.tt_hits;
+  result.stats.max_depth = result.depth;
+  result.stats.elapsed_us = clock.elapsed_us();
+  result.stats.arena_bytes = im.tt.size() * sizeof(TtEntry);
+  return result;
+}
+
+}  // namespace staralgo::search

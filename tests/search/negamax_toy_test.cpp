@@ -1,0 +1,97 @@
+// Negamax on the toy game: exact minimax values, pruning and tables change nothing but speed.
+#include <gtest/gtest.h>
+
+#include "search/negamax_impl.h"
+#include "toy/toy_game.h"
+
+namespace staralgo::search {
+template class Negamax<test::ToyGame>;
+
+namespace {
+
+using test::ToyGame;
+using test::ToyState;
+
+ToyState pile(int n) {
+  ToyState s;
+  s.stones = n;
+  return s;
+}
+
+NegamaxParams base(int depth) {
+  NegamaxParams p;
+  p.max_depth = depth;
+  p.horizon_frames = 1000;
+  p.discount_per_10_frames = 1.0;
+  return p;
+}
+
+TEST(NegamaxToy, FullDepthEqualsExactMinimax) {
+  const ToyGame g;
+  for (int stones = 2; stones <= 11; ++stones) {  // 1 stone: a forced root returns at once
+    Negamax<ToyGame> nm(g, base(40));
+    const auto r = nm.search(pile(stones), SearchBudget{});
+    EXPECT_DOUBLE_EQ(r.value, test::toy_minimax(g, pile(stones), 1000)) << stones;
+  }
+}
+
+TEST(NegamaxToy, AlphaBetaAndTableMatchClassicAtEveryDepth) {
+  const ToyGame g;
+  for (int stones : {7, 10, 13}) {
+    for (int depth = 1; depth <= 8; ++depth) {
+      Negamax<ToyGame> classic(g, NegamaxParams::classic(depth));
+      NegamaxParams ab = base(depth);
+      ab.iterative_deepening = false;
+      ab.use_tt = false;
+      NegamaxParams id_tt = base(depth);
+      NegamaxParams cp = NegamaxParams::classic(depth);
+      cp.horizon_frames = 1000;
+      cp.discount_per_10_frames = 1.0;
+      Negamax<ToyGame> c(g, cp), a(g, ab), t(g, id_tt);
+      const auto rc = c.search(pile(stones), SearchBudget{});
+      const auto ra = a.search(pile(stones), SearchBudget{});
+      const auto rt = t.search(pile(stones), SearchBudget{});
+      EXPECT_DOUBLE_EQ(ra.value, rc.value) << stones << " depth " << depth;
+      if (rt.depth == depth) {
+        EXPECT_DOUBLE_EQ(rt.value, rc.value) << stones << " depth " << depth;
+      }
+      EXPECT_LE(ra.stats.nodes, rc.stats.nodes);
+    }
+  }
+}
+
+TEST(NegamaxToy, NodeCappedRunsAreDeterministicAndReturnALegalMove) {
+  const ToyGame g;
+  Negamax<ToyGame> a(g, base(40)), b(g, base(40));
+  const auto ra = a.search(pile(30), SearchBudget::capped(500));
+  const auto rb = b.search(pile(30), SearchBudget::capped(500));
+  ASSERT_TRUE(ra.has_move);
+  EXPECT_EQ(ra.move.take, rb.move.take);
+  EXPECT_EQ(ra.depth, rb.depth);
+  EXPECT_GE(ra.move.take, 1);
+  EXPECT_LE(ra.move.take, 3);
+}
+
+TEST(NegamaxToy, DeadlineStopReturnsALegalMove) {
+  const ToyGame g;
+  Negamax<ToyGame> nm(g, base(100));
+  const auto r = nm.search(pile(60), SearchBudget::millis(5));
+  ASSERT_TRUE(r.has_move);
+  EXPECT_GE(r.move.take, 1);
+  EXPECT_GT(r.depth, 0);
+}
+
+TEST(NegamaxToy, TableSavesNodes) {
+  const ToyGame g;
+  NegamaxParams with = base(12), without = base(12);
+  without.use_tt = false;
+  Negamax<ToyGame> a(g, with), b(g, without);
+  const auto ra = a.search(pile(14), SearchBudget{});
+  const auto rb = b.search(pile(14), SearchBudget{});
+  EXPECT_DOUBLE_EQ(ra.value, rb.value);
+  EXPECT_LT(ra.stats.nodes, rb.stats.nodes);
+  EXPECT_GT(ra.stats.tt_hits, 0u);
+}
+
+}  // namespace
+}  // namespace staralgo::search
