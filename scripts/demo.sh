@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target staralgo
-exec ./build/release/src/cli/staralgo demo "$@"
+exec ./build/release/src/cli/staralgo plan --scenario data/scenarios/fightingspirit-mid.json --budget-ms 50 "$@"

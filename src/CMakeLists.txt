@@ -65,10 +65,22 @@ if(STARALGO_WITH_TBB)
   target_link_libraries(staralgo_sched PRIVATE TBB::tbb)
 endif()
 
+# ---- planner: the bot-facing API, scenarios and the arena -------------------------------------
+add_library(staralgo_planner STATIC
+  planner/root_state.cpp
+  planner/search_strategies.cpp
+  planner/scripted_strategies.cpp
+  planner/planner.cpp
+  planner/scenario.cpp)
+add_library(staralgo::planner ALIAS staralgo_planner)
+target_include_directories(staralgo_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/planner)
+target_link_libraries(staralgo_planner PUBLIC staralgo_sched staralgo_mapping staralgo_model
+                      PRIVATE staralgo_warnings fmt::fmt nlohmann_json::nlohmann_json)
+
 # ---- umbrella --------------------------------------------------------------------------------
 add_library(staralgo_staralgo INTERFACE)
 add_library(staralgo::staralgo ALIAS staralgo_staralgo)
-target_link_libraries(staralgo_staralgo INTERFACE staralgo_model staralgo_mapping)
+target_link_libraries(staralgo_staralgo INTERFACE staralgo_planner staralgo_sched staralgo_mapping staralgo_model)
 
 if(STARALGO_BUILD_CLI)
   add_subdirectory(cli)

@@ -17,5 +17,6 @@ Command register_units(CLI::App& app);
 Command register_combat(CLI::App& app);
 Command register_fidelity(CLI::App& app);
 Command register_map(CLI::App& app);
+Command register_plan(CLI::App& app);
 
 }  // namespace staralgo::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       staralgo::cli::register_combat(app),
       staralgo::cli::register_fidelity(app),
       staralgo::cli::register_map(app),
+      staralgo::cli::register_plan(app),
   };
   try {
     app.parse(argc, argv);

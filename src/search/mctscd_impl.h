@@ -52,6 +52,7 @@ struct Mctscd<G>::Impl {
   SearchBudget budget;
   Frame root_frame = 0, limit_frame = 0;
   int n_workers = 1;
+  std::uint64_t searches = 0;  // calls so far: successive searches draw fresh random streams
 
   Impl(const G& g, const MctscdParams& p) : game(g), params(p) {
     for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
@@ -318,8 +319,14 @@ struct Mctscd<G>::Impl {
     }
   }
 
-  // Finds below `old_root` (depth <= 4) a kMax decision whose state matches `key`.
+  // Finds `old_root` itself (an unchanged observation: the same units in the same regions, as
+  // between async slices or quiet frames) or below it (depth <= 4) a kMax decision whose state
+  // matches `key`.
   std::uint32_t match(std::uint32_t old_root, std::uint64_t key, State& tmp) noexcept {
+    if (node(old_root).player == Player::kMax) {
+      game.load_state(data(old_root).state(), tmp);
+      if (game.state_key(tmp) == key) return old_root;
+    }
     std::uint32_t stack[1024];
     int sp = 0;
     for (std::uint32_t c = node(old_root).first_child.load(std::memory_order_acquire); c != kNullNode && sp < 1024; c = node(c).next_sibling)
@@ -426,7 +433,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   for (int w = 0; w < n; ++w) {
     im.pools[w]->set_cap(cap_per_worker);
     auto& ws = *im.workers[w];
-    ws.rng.reseed(params_.seed, static_cast<std::uint64_t>(w));
+    ws.rng.reseed(params_.seed + im.searches * 0x9E3779B97F4A7C15ull, static_cast<std::uint64_t>(w));
     ws.iterations = ws.playouts = 0;
     ws.max_depth = 0;
     ws.capped = ws.aborted = false;
@@ -456,6 +463,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   }
   im.tree_workers = n;
   im.trees_mode = params_.parallel;
+  ++im.searches;
   // Depth is measured from the current root.
   const int depth_base = im.roots[0] != kNullNode ? im.node(im.roots[0]).depth : 0;
 

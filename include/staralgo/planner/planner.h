@@ -1,0 +1,94 @@
+// Planner: the bot-facing API. Give it the map's region graph once; each time, a Snapshot and a
+// budget; get one order per squad.
+//
+// Squads and groups: the abstract game wants groups of one unit type in one region, so the
+// planner splits each squad's units by (type, region) — units of several squads with the same
+// type and region share one group — and each squad follows the group that holds the most of its
+// units (the first such group on ties). Hold is returned for squads whose group has no choice,
+// for every squad when the game is already decided (no enemies known), and — with region
+// kNoRegion — for a squad that has no units.
+//
+// Algorithms by name (see algorithms()): mctscd, negamax, negamax-classic, and the baselines
+// random, hold, attack-nearest, simulate-retreat.
+//
+// Threading: one Planner per bot; calls come from one thread at a time (the bot's). plan()
+// blocks for at most the budget plus a small overrun; begin()/poll()/update()/collect() run the
+// search on a background thread while the bot's frame returns. Exceptions never escape a worker:
+// they are kept and rethrown by the next call. Nothing here throws from the search hot path; the
+// API boundary throws staralgo::InvalidArgument for bad snapshots or configurations.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "staralgo/core/budget.h"
+#include "staralgo/model/forward_model.h"
+#include "staralgo/model/region_graph.h"
+#include "staralgo/model/unit_catalog.h"
+#include "staralgo/planner/plan.h"
+#include "staralgo/planner/snapshot.h"
+#include "staralgo/search/mctscd.h"
+#include "staralgo/search/negamax.h"
+#include "staralgo/sched/executors.h"
+
+namespace staralgo::planner {
+
+struct PlannerConfig {
+  std::string algorithm = "mctscd";
+  search::MctscdParams mctscd;       ///< tree policy, parallel mode... (threads and seed: below)
+  search::NegamaxParams negamax;
+  int classic_depth = 2;             ///< negamax-classic's fixed depth (1..6; it has no pruning)
+  model::ModelParams model;
+  int threads = 1;                   ///< workers for the search (1..16)
+  sched::Backend backend = sched::Backend::kAuto;
+  std::uint64_t seed = 1;            ///< for every randomised algorithm
+  /// Async mode: length of one background search slice (a plan is published after each).
+  double async_slice_ms = 5.0;
+  /// Throws InvalidArgument naming the bad field (or the unknown algorithm).
+  void validate() const;
+};
+
+class Planner {
+ public:
+  /// Throws InvalidArgument for a bad configuration or an empty graph.
+  explicit Planner(model::RegionGraph graph, PlannerConfig config = {},
+                   const model::UnitCatalog& catalog = model::UnitCatalog::standard());
+  ~Planner();
+  Planner(const Planner&) = delete;  // owns threads and search trees
+  Planner& operator=(const Planner&) = delete;
+
+  /// Plans synchronously. Blocks up to the budget (plus a small overrun). Allocates for the
+  /// result and while the search warms up. Throws InvalidArgument for a bad snapshot. A snapshot
+  /// with no squads gives an empty plan; one with no enemies gives hold orders.
+  Plan plan(const Snapshot& snapshot, const SearchBudget& budget);
+
+  /// Starts searching `snapshot` in the background; returns at once. Thread: the bot's.
+  void begin(const Snapshot& snapshot);
+  /// The best plan so far, or nullopt before the first search slice ends. Never blocks for
+  /// longer than a mutex hand-off; allocates the copy it returns.
+  std::optional<Plan> poll();
+  /// A new observation: the background search moves to it (reusing its tree where it matches).
+  void update(const Snapshot& snapshot);
+  /// Stops the background search and returns its best plan; blocks until the worker has
+  /// stopped (one search slice at most). Rethrows an exception the worker caught.
+  Plan collect();
+
+  /// Maps pixel positions to regions (e.g. BWEM's area at a tile, or MapAnalysis::region_at).
+  /// Without one, a position goes to the region with the nearest centre. Not while async runs.
+  void set_region_locator(std::function<RegionId(Position)> locate);
+
+  const model::RegionGraph& graph() const noexcept;
+  const PlannerConfig& config() const noexcept;
+  /// The registered algorithm names, and a one-line description of each.
+  static std::vector<std::string> algorithms();
+  static std::string describe(const std::string& algorithm);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace staralgo::planner

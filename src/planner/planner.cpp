@@ -1,0 +1,261 @@
+#include "staralgo/planner/planner.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "root_state.h"
+#include "staralgo/core/error.h"
+#include "staralgo/model/evaluation.h"
+#include "staralgo/model/rts_game.h"
+#include "strategy.h"
+
+namespace staralgo::planner {
+
+void PlannerConfig::validate() const {
+  if (!find_strategy(algorithm)) {
+    std::string known;
+    for (const auto& s : strategy_registry()) known += (known.empty() ? "" : ", ") + std::string(s.name);
+    throw InvalidArgument(fmt::format("PlannerConfig.algorithm = '{}': unknown (known: {})", algorithm, known));
+  }
+  if (threads < 1 || threads > 16) throw InvalidArgument(fmt::format("PlannerConfig.threads = {}: must be in 1..16", threads));
+  if (classic_depth < 1 || classic_depth > 6)
+    throw InvalidArgument(fmt::format("PlannerConfig.classic_depth = {}: must be in 1..6", classic_depth));
+  if (!(async_slice_ms > 0 && async_slice_ms <= 10000))
+    throw InvalidArgument(fmt::format("PlannerConfig.async_slice_ms = {}: must be in (0, 10000]", async_slice_ms));
+  mctscd.validate();
+  negamax.validate();
+  model.validate();
+}
+
+struct Planner::Impl {
+  model::RegionGraph graph;
+  PlannerConfig config;
+  const model::UnitCatalog& catalog;
+  RegionLocator locate;
+  std::unique_ptr<Executor> executor;
+  model::DestroyScoreEvaluation eval;
+
+  // The forward model and strategy for the current upgrades (rebuilt when they change).
+  std::array<model::Upgrades, 2> upgrades{};
+  std::unique_ptr<model::ForwardModel> model;
+  std::unique_ptr<model::RtsGame> game;
+  std::unique_ptr<Strategy> strategy;
+  Decision decision;  // reused buffer (a ChoiceSet is ~9 KB)
+
+  // Async mode. `mu` guards everything below; the worker owns `strategy` while running.
+  std::thread worker;
+  std::mutex mu;
+  std::condition_variable cv;
+  bool running = false;
+  bool stop = false;
+  std::optional<RootState> pending;
+  std::optional<Plan> latest;
+  std::exception_ptr error;
+
+  Impl(model::RegionGraph g, PlannerConfig c, const model::UnitCatalog& cat)
+      : graph(std::move(g)), config(std::move(c)), catalog(cat) {
+    config.validate();
+    if (graph.size() == 0) throw InvalidArgument("Planner: the region graph has no regions");
+    executor = sched::make_executor(config.threads, config.backend);
+    ensure_model({});
+  }
+  ~Impl() { stop_worker(); }
+
+  void ensure_model(const std::array<model::Upgrades, 2>& up) {
+    if (model && up == upgrades) return;
+    strategy.reset();
+    game.reset();
+    model = std::make_unique<model::ForwardModel>(catalog, graph, up, config.model);
+    upgrades = up;
+    game = std::make_unique<model::RtsGame>(*model, eval);
+    strategy = find_strategy(config.algorithm)->make(StrategyContext{*game, config, upgrades});
+  }
+
+  RootState observe(const Snapshot& s) {
+    ensure_model({s.own_upgrades, s.enemy_upgrades});
+    return build_root(s, *model, locate);
+  }
+
+  Plan make_plan(const RootState& root, const Decision& d) const {
+    Plan p;
+    p.algorithm = config.algorithm;
+    p.orders = orders_from(root, *model, d.has_move ? &d.moves : nullptr, d.has_move ? &d.move : nullptr);
+    p.value = std::isfinite(d.value) ? d.value : 0.0;
+    p.ignored_units = root.ignored_units;
+    p.groups = root.state.size();
+    p.stats = d.stats;
+    return p;
+  }
+
+  void rethrow_worker_error() {
+    std::exception_ptr e;
+    {
+      std::lock_guard lk(mu);
+      std::swap(e, error);
+    }
+    if (e) {
+      stop_worker();
+      std::rethrow_exception(e);
+    }
+  }
+
+  void start_worker(RootState root) {
+    stop = false;
+    running = true;
+    latest.reset();
+    pending.reset();
+    worker = std::thread([this, r = std::move(root)]() mutable { worker_loop(std::move(r)); });
+  }
+
+  void stop_worker() {
+    {
+      std::lock_guard lk(mu);
+      stop = true;
+    }
+    cv.notify_all();
+    if (worker.joinable()) worker.join();
+    running = false;
+  }
+
+  // The background loop: search in slices, publish a plan after each, move to a new observation
+  // when one arrives. Catches everything: nothing escapes the thread.
+  void worker_loop(RootState root) noexcept {
+    try {
+      double slice = config.async_slice_ms;
+      auto d = std::make_unique<Decision>();
+      for (;;) {
+        {
+          std::lock_guard lk(mu);
+          if (stop) return;
+          if (pending) {
+            root = std::move(*pending);
+            pending.reset();
+            slice = config.async_slice_ms;
+          }
+        }
+        const std::int64_t t0 = now_ns();
+        strategy->decide(root.state, SearchBudget::millis(slice), *executor, *d);
+        Plan p = make_plan(root, *d);
+        p.stats.elapsed_us = (now_ns() - t0) / 1000;
+        {
+          std::lock_guard lk(mu);
+          latest = std::move(p);
+        }
+        cv.notify_all();
+        // Negamax restarts its deepening each slice (its table keeps the work): lengthen slices
+        // so deeper iterations can finish. MCTSCD keeps its tree between slices.
+        if (config.algorithm != "mctscd") slice = std::min(slice * 2, 1000.0);
+        if (!strategy->anytime()) {
+          std::unique_lock lk(mu);
+          cv.wait(lk, [&] { return stop || pending.has_value(); });
+        }
+      }
+    } catch (...) {
+      {
+        std::lock_guard lk(mu);
+        error = std::current_exception();
+      }
+      cv.notify_all();
+    }
+  }
+};
+
+Planner::Planner(model::RegionGraph graph, PlannerConfig config, const model::UnitCatalog& catalog)
+    : impl_(std::make_unique<Impl>(std::move(graph), std::move(config), catalog)) {}
+
+Planner::~Planner() = default;
+
+Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
+  Impl& im = *impl_;
+  if (im.running) throw InvalidArgument("Planner::plan: a background search is running (call collect() first)");
+  const std::int64_t t0 = now_ns();
+  const RootState root = im.observe(snapshot);
+  im.strategy->decide(root.state, budget, *im.executor, im.decision);
+  Plan p = im.make_plan(root, im.decision);
+  p.stats.elapsed_us = (now_ns() - t0) / 1000;
+  return p;
+}
+
+void Planner::begin(const Snapshot& snapshot) {
+  Impl& im = *impl_;
+  im.rethrow_worker_error();
+  if (im.running) {
+    update(snapshot);
+    return;
+  }
+  im.start_worker(im.observe(snapshot));
+}
+
+std::optional<Plan> Planner::poll() {
+  Impl& im = *impl_;
+  im.rethrow_worker_error();
+  std::lock_guard lk(im.mu);
+  return im.latest;
+}
+
+void Planner::update(const Snapshot& snapshot) {
+  Impl& im = *impl_;
+  im.rethrow_worker_error();
+  if (!im.running) {
+    begin(snapshot);
+    return;
+  }
+  if (std::array<model::Upgrades, 2>{snapshot.own_upgrades, snapshot.enemy_upgrades} != im.upgrades) {
+    // New upgrades change the rules: restart the worker on a rebuilt model.
+    im.stop_worker();
+    im.start_worker(im.observe(snapshot));
+    return;
+  }
+  RootState root = im.observe(snapshot);
+  {
+    std::lock_guard lk(im.mu);
+    im.pending = std::move(root);
+  }
+  im.cv.notify_all();
+}
+
+Plan Planner::collect() {
+  Impl& im = *impl_;
+  if (!im.running) {
+    im.rethrow_worker_error();
+    throw InvalidArgument("Planner::collect: no background search (call begin() first)");
+  }
+  {
+    // Make sure at least one slice has been published.
+    std::unique_lock lk(im.mu);
+    im.cv.wait(lk, [&] { return im.latest.has_value() || im.error != nullptr; });
+  }
+  im.stop_worker();
+  im.rethrow_worker_error();
+  std::lock_guard lk(im.mu);
+  Plan p = std::move(*im.latest);
+  im.latest.reset();
+  return p;
+}
+
+void Planner::set_region_locator(std::function<RegionId(Position)> locate) {
+  if (impl_->running) throw InvalidArgument("Planner::set_region_locator: a background search is running");
+  impl_->locate = std::move(locate);
+}
+
+const model::RegionGraph& Planner::graph() const noexcept { return impl_->graph; }
+const PlannerConfig& Planner::config() const noexcept { return impl_->config; }
+
+std::vector<std::string> Planner::algorithms() {
+  std::vector<std::string> out;
+  for (const auto& s : strategy_registry()) out.emplace_back(s.name);
+  return out;
+}
+
+std::string Planner::describe(const std::string& algorithm) {
+  const StrategyInfo* s = find_strategy(algorithm);
+  if (!s) throw InvalidArgument(fmt::format("unknown algorithm '{}'", algorithm));
+  return s->description;
+}
+
+}  // namespace staralgo::planner

@@ -1,0 +1,227 @@
+// The scripted baselines: random, hold, attack-nearest and simulate-retreat. They decide for
+// each of kMax's ready groups independently, by picking one of its legal actions.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "staralgo/core/rng.h"
+#include "staralgo/model/fight.h"
+#include "strategy.h"
+
+namespace staralgo::planner {
+
+namespace {
+
+using model::Action;
+using model::GameState;
+using model::Group;
+using model::Order;
+
+/// Shared plumbing: collect kMax's choices, let the script pick per group.
+class ScriptedStrategy : public Strategy {
+ public:
+  explicit ScriptedStrategy(const StrategyContext& c) : m_(c.game.model()), game_(c.game) {}
+  void decide(const GameState& root, const SearchBudget&, Executor&, Decision& out) noexcept override {
+    const std::int64_t t0 = now_ns();
+    out = Decision{};
+    if (m_.terminal(root) || m_.to_move(root) != Player::kMax) return;
+    model::collect_choices(m_, root, Player::kMax, out.moves);
+    out.move.n = out.moves.n;
+    prepare(root);
+    for (int i = 0; i < out.moves.n; ++i) {
+      const model::GroupChoice& c = out.moves.choice[i];
+      const Action want = pick(root, c.group, c);
+      int k = 0;
+      for (int a = 0; a < c.n; ++a)
+        if (c.actions[a] == want) k = a;
+      out.move.pick[i] = static_cast<std::uint8_t>(k);
+    }
+    out.has_move = true;
+    out.value = game_.value(root);
+    out.stats.iterations = 1;
+    out.stats.elapsed_us = (now_ns() - t0) / 1000;
+  }
+
+ protected:
+  virtual void prepare(const GameState&) noexcept {}
+  /// The action group `g` should take; one of c's actions (else the first is taken).
+  virtual Action pick(const GameState& s, int g, const model::GroupChoice& c) noexcept = 0;
+
+  static const Action* find(const model::GroupChoice& c, Order o) noexcept {
+    for (int a = 0; a < c.n; ++a)
+      if (c.actions[a].order == o) return &c.actions[a];
+    return nullptr;
+  }
+  float distance(const Group& g, RegionId a, RegionId b) const noexcept {
+    return g.is_flyer() ? m_.graph().air_distance(a, b) : m_.graph().ground_distance(a, b);
+  }
+  bool hurts(const Group& a, const Group& b) const noexcept { return m_.damage().dpf(a.player, a.type, b.type) > 0; }
+
+  /// The region holding enemies `g` can hurt nearest to it (any enemy when it can hurt none),
+  /// or kNoRegion when none is reachable.
+  RegionId nearest_enemy_region(const GameState& s, const Group& g) const noexcept {
+    RegionId best = kNoRegion;
+    float best_d = model::kUnreachable;
+    for (int pass = 0; pass < 2 && best == kNoRegion; ++pass)
+      for (const Group& e : s.groups()) {
+        if (e.player != Player::kMin || (pass == 0 && !hurts(g, e))) continue;
+        const float d = distance(g, g.region, e.region);
+        if (d < best_d || (d == best_d && e.region < best)) best_d = d, best = e.region;
+      }
+    return best;
+  }
+  /// The legal move that brings `g` closest to `goal` (nullptr when none gets closer).
+  const Action* step_towards(const Group& g, const model::GroupChoice& c, RegionId goal) const noexcept {
+    const Action* best = nullptr;
+    float best_d = distance(g, g.region, goal);
+    for (int a = 0; a < c.n; ++a) {
+      if (c.actions[a].order != Order::kMove) continue;
+      const float d = distance(g, c.actions[a].target, goal);
+      if (d < best_d) best_d = d, best = &c.actions[a];
+    }
+    return best;
+  }
+  /// attack-nearest's rule: attack in contact, else walk to the nearest enemy region.
+  Action advance_on(const GameState& s, const Group& g, const model::GroupChoice& c) const noexcept {
+    if (const Action* a = find(c, Order::kAttack)) return *a;
+    const RegionId goal = nearest_enemy_region(s, g);
+    if (goal != kNoRegion)
+      if (const Action* a = step_towards(g, c, goal)) return *a;
+    const Action* idle = find(c, Order::kIdle);
+    return idle ? *idle : c.actions[0];
+  }
+
+  const model::ForwardModel& m_;
+  const model::RtsGame& game_;
+};
+
+class RandomStrategy final : public ScriptedStrategy {
+ public:
+  explicit RandomStrategy(const StrategyContext& c) : ScriptedStrategy(c), seed_(c.config.seed) {}
+
+ protected:
+  void prepare(const GameState& s) noexcept override { rng_.reseed(seed_ ^ s.frame(), calls_++); }
+  Action pick(const GameState&, int, const model::GroupChoice& c) noexcept override { return c.actions[rng_.below(c.n)]; }
+
+ private:
+  std::uint64_t seed_;
+  std::uint64_t calls_ = 0;
+  Rng rng_;
+};
+
+class HoldStrategy final : public ScriptedStrategy {
+ public:
+  using ScriptedStrategy::ScriptedStrategy;
+
+ protected:
+  // Stay where you are; in contact fight back (Idle is not offered there).
+  Action pick(const GameState&, int, const model::GroupChoice& c) noexcept override {
+    if (const Action* a = find(c, Order::kIdle)) return *a;
+    if (const Action* a = find(c, Order::kAttack)) return *a;
+    return c.actions[0];
+  }
+};
+
+class AttackNearestStrategy final : public ScriptedStrategy {
+ public:
+  using ScriptedStrategy::ScriptedStrategy;
+
+ protected:
+  Action pick(const GameState& s, int g, const model::GroupChoice& c) noexcept override { return advance_on(s, s.group(g), c); }
+};
+
+// The common bot heuristic (UAlbertaBot's combat simulation, FAP-based bots): simulate the fight
+// the squad is heading for — its own units and every friendly unit already there against the
+// enemies there — with the combat model; attack when it wins, otherwise fall back to the nearest
+// region holding friendly buildings (a Retreat in contact, moves outside it).
+class SimulateRetreatStrategy final : public ScriptedStrategy {
+ public:
+  explicit SimulateRetreatStrategy(const StrategyContext& c) : ScriptedStrategy(c) {
+    const auto& p = m_.params();
+    options_.model = p.combat;
+    options_.combat = p.combat_params;
+    options_.damage = p.damage;
+    options_.upgrades = c.upgrades;
+  }
+
+ protected:
+  void prepare(const GameState&) noexcept override { verdicts_.clear(); }
+
+  Action pick(const GameState& s, int gi, const model::GroupChoice& c) noexcept override {
+    const Group& g = s.group(gi);
+    const RegionId goal = find(c, Order::kAttack) ? g.region : nearest_enemy_region(s, g);
+    if (goal == kNoRegion || wins(s, g, goal)) return advance_on(s, g, c);
+    if (const Action* a = find(c, Order::kRetreat)) return *a;
+    const RegionId home = nearest_home(s, g);
+    if (home != kNoRegion && home != g.region)
+      if (const Action* a = step_towards(g, c, home)) return *a;
+    const Action* idle = find(c, Order::kIdle);
+    return idle ? *idle : c.actions[0];
+  }
+
+ private:
+  bool wins(const GameState& s, const Group& g, RegionId goal) noexcept {
+    const auto key = std::make_pair(g.region, goal);
+    for (const auto& [k, v] : verdicts_)
+      if (k == key) return v;
+    model::Army ours, theirs;
+    for (const Group& o : s.groups()) {
+      if (o.count == 0) continue;
+      const bool there = o.region == goal || (o.player == Player::kMax && o.region == g.region && !o.is_building());
+      if (!there) continue;
+      (o.player == Player::kMax ? ours : theirs).push_back({o.type, o.count, static_cast<float>(hp_to_points(o.hp))});
+    }
+    bool win = true;
+    if (!theirs.empty() && !ours.empty() && ours.size() <= model::kMaxGroups && theirs.size() <= model::kMaxGroups) {
+      try {
+        win = model::simulate_fight(m_.catalog(), ours, theirs, options_).winner == Player::kMax;
+      } catch (...) {
+        win = false;  // cannot happen for model-built armies; be conservative if it does
+      }
+    }
+    verdicts_.emplace_back(key, win);
+    return win;
+  }
+
+  RegionId nearest_home(const GameState& s, const Group& g) const noexcept {
+    RegionId best = kNoRegion;
+    float best_d = model::kUnreachable;
+    for (const Group& b : s.groups()) {
+      if (b.player != Player::kMax || !b.is_building()) continue;
+      const float d = distance(g, g.region, b.region);
+      if (d < best_d) best_d = d, best = b.region;
+    }
+    return best;
+  }
+
+  model::FightOptions options_;
+  std::vector<std::pair<std::pair<RegionId, RegionId>, bool>> verdicts_;
+};
+
+}  // namespace
+
+std::unique_ptr<Strategy> make_random(const StrategyContext& c) { return std::make_unique<RandomStrategy>(c); }
+std::unique_ptr<Strategy> make_hold(const StrategyContext& c) { return std::make_unique<HoldStrategy>(c); }
+std::unique_ptr<Strategy> make_attack_nearest(const StrategyContext& c) { return std::make_unique<AttackNearestStrategy>(c); }
+std::unique_ptr<Strategy> make_simulate_retreat(const StrategyContext& c) { return std::make_unique<SimulateRetreatStrategy>(c); }
+
+const std::vector<StrategyInfo>& strategy_registry() {
+  static const std::vector<StrategyInfo> registry = {
+      {"mctscd", "Monte-Carlo tree search considering durations (anytime, root/tree parallel)", make_mctscd},
+      {"negamax", "iterative-deepening alpha-beta considering durations with a transposition table", make_negamax},
+      {"negamax-classic", "plain fixed-depth minimax (no pruning, no table), the original's intent", make_negamax_classic},
+      {"random", "every squad takes a uniformly random legal order", make_random},
+      {"hold", "every squad stays in its region (fights back when attacked)", make_hold},
+      {"attack-nearest", "every squad attacks the nearest region holding enemies", make_attack_nearest},
+      {"simulate-retreat", "simulate the squad's next fight; attack if it wins, else retreat home", make_simulate_retreat},
+  };
+  return registry;
+}
+
+const StrategyInfo* find_strategy(const std::string& name) noexcept {
+  for (const StrategyInfo& s : strategy_registry())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+}  // namespace staralgo::planner

@@ -1,0 +1,64 @@
+// Strategy: one planning algorithm behind the planner — a search (MCTSCD, Negamax) or a scripted
+// baseline — deciding kMax's joint action at a normalised root. The registry maps names to
+// factories; the planner owns one strategy per (algorithm, forward model).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "staralgo/core/budget.h"
+#include "staralgo/core/executor.h"
+#include "staralgo/model/action_generator.h"
+#include "staralgo/model/rts_game.h"
+#include "staralgo/planner/planner.h"
+
+namespace staralgo::planner {
+
+/// kMax's decision at the root (has_move false: nothing to decide).
+struct Decision {
+  model::ChoiceSet moves;
+  model::JointAction move;
+  bool has_move = false;
+  double value = 0;
+  search::SearchStats stats;
+};
+
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  /// Decides at `root` (a normalised kMax decision) within `budget`. Never throws.
+  virtual void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept = 0;
+  /// True when more time can improve the decision (the async loop keeps searching).
+  virtual bool anytime() const noexcept { return false; }
+};
+
+/// What a strategy is built from. The referenced objects outlive it.
+struct StrategyContext {
+  const model::RtsGame& game;
+  const PlannerConfig& config;
+  std::array<model::Upgrades, 2> upgrades;  ///< kMax, kMin
+};
+
+struct StrategyInfo {
+  const char* name;
+  const char* description;
+  std::unique_ptr<Strategy> (*make)(const StrategyContext&);
+};
+
+/// Every registered strategy, in a fixed order.
+const std::vector<StrategyInfo>& strategy_registry();
+/// nullptr when the name is unknown.
+const StrategyInfo* find_strategy(const std::string& name) noexcept;
+
+// Factories (search_strategies.cpp, scripted_strategies.cpp).
+std::unique_ptr<Strategy> make_mctscd(const StrategyContext&);
+std::unique_ptr<Strategy> make_negamax(const StrategyContext&);
+std::unique_ptr<Strategy> make_negamax_classic(const StrategyContext&);
+std::unique_ptr<Strategy> make_random(const StrategyContext&);
+std::unique_ptr<Strategy> make_hold(const StrategyContext&);
+std::unique_ptr<Strategy> make_attack_nearest(const StrategyContext&);
+std::unique_ptr<Strategy> make_simulate_retreat(const StrategyContext&);
+
+}  // namespace staralgo::planner

@@ -1,0 +1,331 @@
+// The Planner API contract: one legal order per squad for every algorithm, determinism under
+// caps, the squad -> group rule, async begin/poll/update/collect, and every bad snapshot's error.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <thread>
+
+#include "model/test_graphs.h"
+#include "staralgo/core/error.h"
+#include "staralgo/planner/planner.h"
+
+namespace staralgo::planner {
+namespace {
+
+template <class F>
+PlannerConfig make_config(F&& set) {
+  PlannerConfig c;
+  set(c);
+  return c;
+}
+
+UnitObservation unit(const char* type, int count, RegionId r) {
+  UnitObservation u;
+  u.type = type;
+  u.count = count;
+  u.region = r;
+  return u;
+}
+
+// Terran at the top-left of the 4x4 grid, Protoss at the bottom-right, a skirmish in between.
+Snapshot skirmish() {
+  Snapshot s;
+  s.frame = 1000;
+  s.squads.push_back({7, {unit("Terran_Marine", 10, 1), unit("Terran_Medic", 2, 1)}});
+  s.squads.push_back({3, {unit("Terran_Vulture", 4, 5)}});
+  s.squads.push_back({9, {unit("Terran_Wraith", 2, 0)}});
+  s.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
+  s.enemies.push_back(unit("Protoss_Zealot", 4, 5));
+  s.enemies.push_back(unit("Protoss_Dragoon", 3, 10));
+  s.enemies.push_back(unit("Protoss_Nexus", 1, 15));
+  return s;
+}
+
+bool legal_target(const model::RegionGraph& g, const SquadOrder& o, bool flyer) {
+  if (o.order != model::Order::kMove && o.order != model::Order::kRetreat) return o.target_region == o.region;
+  if (o.order == model::Order::kRetreat) return o.target_region < g.size();
+  for (RegionId n : flyer ? g.air_neighbours(o.region) : g.neighbours(o.region))
+    if (n == o.target_region) return true;
+  return false;
+}
+
+class EveryAlgorithm : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryAlgorithm, ReturnsOneLegalOrderPerSquad) {
+  PlannerConfig cfg;
+  cfg.algorithm = GetParam();
+  Planner p(test::grid_graph(), cfg);
+  const Snapshot s = skirmish();
+  const Plan plan = p.plan(s, SearchBudget::capped(300));
+  EXPECT_EQ(plan.algorithm, GetParam());
+  ASSERT_EQ(plan.orders.size(), s.squads.size());
+  for (std::size_t i = 0; i < s.squads.size(); ++i) {
+    const SquadOrder& o = plan.orders[i];
+    EXPECT_EQ(o.squad, s.squads[i].id);
+    EXPECT_EQ(o.region, s.squads[i].units[0].region);
+    EXPECT_TRUE(legal_target(p.graph(), o, i == 2)) << "squad " << o.squad << " " << model::to_string(o.order) << " "
+                                                   << o.region << " -> " << o.target_region;
+    EXPECT_GE(o.expected_arrival, s.frame);
+    EXPECT_EQ(o.target_position, p.graph().region(o.target_region).center);
+  }
+  // Squad 3 (vultures) shares region 5 with zealots: in contact, it may only attack or retreat.
+  EXPECT_TRUE(plan.orders[1].order == model::Order::kAttack || plan.orders[1].order == model::Order::kRetreat);
+  EXPECT_TRUE(std::isfinite(plan.value));
+  EXPECT_GE(plan.value, -1.0);
+  EXPECT_LE(plan.value, 1.0);
+  EXPECT_EQ(plan.groups, 8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Planner, EveryAlgorithm, ::testing::ValuesIn(Planner::algorithms()),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(Planner, RegistryHasTheNamedAlgorithms) {
+  const auto names = Planner::algorithms();
+  const std::set<std::string> have(names.begin(), names.end());
+  for (const char* n : {"mctscd", "negamax", "negamax-classic", "random", "hold", "attack-nearest", "simulate-retreat"})
+    EXPECT_TRUE(have.count(n)) << n;
+  EXPECT_FALSE(Planner::describe("mctscd").empty());
+  EXPECT_THROW(Planner::describe("nope"), InvalidArgument);
+}
+
+TEST(Planner, CappedSearchesAreDeterministic) {
+  for (const char* algo : {"mctscd", "negamax", "random"}) {
+    PlannerConfig cfg;
+    cfg.algorithm = algo;
+    cfg.seed = 42;
+    Planner a(test::grid_graph(), cfg), b(test::grid_graph(), cfg);
+    const Plan pa = a.plan(skirmish(), SearchBudget::capped(500));
+    const Plan pb = b.plan(skirmish(), SearchBudget::capped(500));
+    ASSERT_EQ(pa.orders.size(), pb.orders.size());
+    for (std::size_t i = 0; i < pa.orders.size(); ++i) {
+      EXPECT_EQ(pa.orders[i].order, pb.orders[i].order) << algo;
+      EXPECT_EQ(pa.orders[i].target_region, pb.orders[i].target_region) << algo;
+    }
+    EXPECT_EQ(pa.stats.iterations, pb.stats.iterations) << algo;
+    EXPECT_EQ(pa.stats.nodes, pb.stats.nodes) << algo;
+    EXPECT_DOUBLE_EQ(pa.value, pb.value) << algo;
+  }
+}
+
+TEST(Planner, DeadlineIsHonouredLoosely) {
+  for (const char* algo : {"mctscd", "negamax"}) {
+    PlannerConfig cfg;
+    cfg.algorithm = algo;
+    Planner p(test::grid_graph(), cfg);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Plan plan = p.plan(skirmish(), SearchBudget::millis(5));
+    const auto ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(plan.orders.size(), 3u);
+    EXPECT_LT(ms, 5 + 500) << algo;  // generous: the machine is shared
+    EXPECT_GT(plan.stats.iterations, 0u) << algo;
+  }
+}
+
+TEST(Planner, TwoThreadsGiveALegalPlanInBothModes) {
+  for (auto mode : {search::ParallelMode::kRoot, search::ParallelMode::kTree}) {
+    PlannerConfig cfg;
+    cfg.threads = 2;
+    cfg.mctscd.parallel = mode;
+    Planner p(test::grid_graph(), cfg);
+    const Plan plan = p.plan(skirmish(), SearchBudget::capped(400));
+    ASSERT_EQ(plan.orders.size(), 3u);
+    EXPECT_EQ(plan.stats.workers, 2);
+    for (const auto& o : plan.orders) EXPECT_TRUE(legal_target(p.graph(), o, o.squad == 9));
+  }
+}
+
+TEST(Planner, SquadFollowsItsLargestGroupAndSharedGroupsShareOrders) {
+  Snapshot s = skirmish();
+  s.squads.clear();
+  s.squads.push_back({1, {unit("Terran_Marine", 3, 2), unit("Terran_Marine", 5, 4)}});  // follows region 4
+  s.squads.push_back({2, {unit("Terran_Marine", 2, 4)}});                               // shares region 4's group
+  Planner p(test::grid_graph());
+  const Plan plan = p.plan(s, SearchBudget::capped(200));
+  ASSERT_EQ(plan.orders.size(), 2u);
+  EXPECT_EQ(plan.orders[0].region, 4);
+  EXPECT_EQ(plan.orders[1].region, 4);
+  EXPECT_EQ(plan.orders[0].order, plan.orders[1].order);
+  EXPECT_EQ(plan.orders[0].target_region, plan.orders[1].target_region);
+}
+
+TEST(Planner, EmptyArmiesGiveDocumentedPlans) {
+  Planner p(test::grid_graph());
+  Snapshot none = skirmish();
+  none.squads.clear();
+  EXPECT_TRUE(p.plan(none, SearchBudget::capped(10)).orders.empty());
+
+  Snapshot no_enemy = skirmish();
+  no_enemy.enemies.clear();
+  const Plan hold = p.plan(no_enemy, SearchBudget::capped(10));
+  ASSERT_EQ(hold.orders.size(), 3u);
+  for (const auto& o : hold.orders) {
+    EXPECT_EQ(o.order, model::Order::kIdle);
+    EXPECT_EQ(o.target_region, o.region);
+  }
+
+  Snapshot empty_squad = skirmish();
+  empty_squad.squads.push_back({11, {}});
+  const Plan e = p.plan(empty_squad, SearchBudget::capped(50));
+  ASSERT_EQ(e.orders.size(), 4u);
+  EXPECT_EQ(e.orders[3].squad, 11);
+  EXPECT_EQ(e.orders[3].region, kNoRegion);
+  EXPECT_EQ(e.orders[3].order, model::Order::kIdle);
+}
+
+TEST(Planner, PositionsMapToRegionsAndNonPlannableUnitsAreCounted) {
+  Snapshot s = skirmish();
+  UnitObservation u;
+  u.type_id = 0;  // Terran_Marine by id
+  u.position = Position{2512.0f, 520.0f};  // region 2's centre is (2512, 512)
+  s.squads.push_back({20, {u}});
+  UnitObservation mine;
+  mine.type = "Terran_Vulture_Spider_Mine";
+  mine.region = 3;
+  mine.count = 3;
+  s.enemies.push_back(mine);
+  Planner p(test::grid_graph(), make_config([](PlannerConfig& c) { c.algorithm = "hold"; }));
+  const Plan plan = p.plan(s, SearchBudget::capped(10));
+  EXPECT_EQ(plan.orders.back().region, 2);
+  EXPECT_EQ(plan.ignored_units, 3);
+  // A custom locator overrides the nearest-centre rule.
+  p.set_region_locator([](Position) { return RegionId{6}; });
+  EXPECT_EQ(p.plan(s, SearchBudget::capped(10)).orders.back().region, 6);
+}
+
+// Expects `f` to throw E whose message contains `needle`.
+template <class E, class F>
+void expect_error(F&& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception; expected one mentioning '" << needle << "'";
+  } catch (const E& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+  }
+}
+
+TEST(Planner, BadSnapshotsAreNamedErrors) {
+  Planner p(test::grid_graph());
+  auto bad = [&](auto mutate, const std::string& needle) {
+    Snapshot s = skirmish();
+    mutate(s);
+    expect_error<InvalidArgument>([&] { p.plan(s, SearchBudget::capped(10)); }, needle);
+  };
+  bad([](Snapshot& s) { s.squads[0].units[0].type = "Terran_Marin"; }, "nearest: Terran_Marine");
+  bad([](Snapshot& s) { s.squads[0].units[0].type.clear(), s.squads[0].units[0].type_id = 250; }, "unknown unit type id 250");
+  bad([](Snapshot& s) { s.squads[0].units[0].type.clear(); }, "no unit type");
+  bad([](Snapshot& s) { s.squads[1].units[0].region = kNoRegion; }, "squad 3 unit 0: no region and no position");
+  bad([](Snapshot& s) { s.squads[1].units[0].region = 99; }, "region 99 is out of range");
+  bad([](Snapshot& s) { s.squads[0].units[0].hit_points = std::numeric_limits<float>::quiet_NaN(); }, "hit points nan");
+  bad([](Snapshot& s) { s.squads[0].units[0].hit_points = -5.0f; }, "hit points -5");
+  bad([](Snapshot& s) { s.squads[0].units[0].hit_points = 41.0f; }, "outside (0, 40]");
+  bad([](Snapshot& s) { s.enemies[0].shields = -1.0f; }, "enemies[0]: shields -1");
+  bad([](Snapshot& s) { s.squads[2].id = 7; }, "same id 7");
+  bad([](Snapshot& s) { s.squads[0].units[0].count = 0; }, "count 0");
+  bad([](Snapshot& s) { s.enemies[1].last_seen = 5000; }, "last_seen 5000");
+  bad([](Snapshot& s) { s.frame = -3; }, "frame -3");
+  bad([](Snapshot& s) { s.own_buildings[0].type = "Terran_Marine"; }, "is not a building");
+  bad([](Snapshot& s) {
+    s.squads[0].units[0].region = kNoRegion;
+    s.squads[0].units[0].position = Position{std::nanf(""), 3.0f};
+  }, "is not finite");
+  bad([](Snapshot& s) {
+    s.squads[0].units[0].region = kNoRegion;
+    s.squads[0].units[0].position = Position{-50.0f, 3.0f};
+  }, "outside the map");
+  // More (type, region) groups than the model holds.
+  Snapshot big = skirmish();
+  for (int r = 0; r < 16; ++r)
+    for (const char* t : {"Terran_Marine", "Terran_Firebat", "Terran_Ghost", "Terran_Goliath", "Terran_Vulture", "Terran_Wraith",
+                          "Terran_Medic", "Terran_Valkyrie", "Terran_Battlecruiser"})
+      big.squads.push_back({100 + r * 10 + static_cast<int>(big.squads.size()), {unit(t, 1, static_cast<RegionId>(r))}});
+  expect_error<CapacityError>([&] { p.plan(big, SearchBudget::capped(10)); }, "at most 128");
+}
+
+TEST(Planner, BadConfigurationsNameTheField) {
+  expect_error<InvalidArgument>([] { Planner(test::grid_graph(), make_config([](PlannerConfig& c) { c.algorithm = "alphazero"; })); }, "alphazero");
+  expect_error<InvalidArgument>([] { Planner(test::grid_graph(), make_config([](PlannerConfig& c) { c.threads = 0; })); }, "PlannerConfig.threads");
+  PlannerConfig c;
+  c.mctscd.exploration_c = -1;
+  expect_error<InvalidArgument>([&] { Planner(test::grid_graph(), c); }, "exploration_c");
+  expect_error<InvalidArgument>([] { Planner(model::RegionGraph{}); }, "no regions");
+}
+
+std::optional<Plan> wait_for_plan(Planner& p) {
+  for (int i = 0; i < 5000; ++i) {
+    if (auto plan = p.poll()) return plan;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return std::nullopt;
+}
+
+TEST(Planner, AsyncBeginPollUpdateCollect) {
+  for (const char* algo : {"mctscd", "negamax", "attack-nearest"}) {
+    PlannerConfig cfg;
+    cfg.algorithm = algo;
+    cfg.async_slice_ms = 2;
+    Planner p(test::grid_graph(), cfg);
+    expect_error<InvalidArgument>([&] { p.collect(); }, "no background search");
+    p.begin(skirmish());
+    expect_error<InvalidArgument>([&] { p.plan(skirmish(), SearchBudget::capped(1)); }, "background search is running");
+    const auto first = wait_for_plan(p);
+    ASSERT_TRUE(first.has_value()) << algo;
+    EXPECT_EQ(first->orders.size(), 3u);
+
+    Snapshot later = skirmish();
+    later.frame = 1100;
+    later.squads.pop_back();  // the wraiths died
+    p.update(later);
+    // The background search moves to the new observation: soon plans have two orders.
+    bool moved = false;
+    for (int i = 0; i < 5000 && !moved; ++i) {
+      if (auto plan = p.poll()) moved = plan->orders.size() == 2;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_TRUE(moved) << algo;
+    const Plan last = p.collect();
+    EXPECT_EQ(last.orders.size(), 2u) << algo;
+    // After collect the planner is synchronous again.
+    EXPECT_EQ(p.plan(skirmish(), SearchBudget::capped(50)).orders.size(), 3u);
+  }
+}
+
+TEST(Planner, AsyncUpdateWithNewUpgradesRestartsCleanly) {
+  Planner p(test::grid_graph(), make_config([](PlannerConfig& c) { c.async_slice_ms = 1; }));
+  p.begin(skirmish());
+  ASSERT_TRUE(wait_for_plan(p).has_value());
+  Snapshot up = skirmish();
+  up.own_upgrades.set(model::Upgrade::kTerranInfantryWeapons, 2);
+  p.update(up);
+  ASSERT_TRUE(wait_for_plan(p).has_value());
+  EXPECT_EQ(p.collect().orders.size(), 3u);
+}
+
+TEST(Planner, AsyncBadSnapshotThrowsOnTheBotsThread) {
+  Planner p(test::grid_graph(), make_config([](PlannerConfig& c) { c.async_slice_ms = 1; }));
+  p.begin(skirmish());
+  Snapshot s = skirmish();
+  s.squads[0].units[0].count = -1;
+  EXPECT_THROW(p.update(s), InvalidArgument);
+  EXPECT_EQ(p.collect().orders.size(), 3u);  // the search went on with the last good snapshot
+}
+
+TEST(Planner, DestructorStopsARunningSearch) {
+  auto p = std::make_unique<Planner>(test::grid_graph(), make_config([](PlannerConfig& c) { c.threads = 2; c.async_slice_ms = 1; }));
+  p->begin(skirmish());
+  std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  p.reset();  // joins the worker; TSan and ASan check the rest
+  SUCCEED();
+}
+
+}  // namespace
+}  // namespace staralgo::planner
