@@ -255,29 +255,39 @@ void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> ac
 
 void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
   RegionId regions[kMaxGroups];
+  CombatInput in;  // 8 KB: built once per call, refilled per fight
   for (int guard = 0; guard < 100000; ++guard) {
-    if (terminal(s) || s.has_ready(Player::kMax) || s.has_ready(Player::kMin)) return;
+    // One pass: is the game over, is anyone ready, and when is the next event.
     const Frame now = s.frame();
     Frame next = kFrameNever;
+    bool any[2] = {false, false}, mobile[2] = {false, false}, ready = false;
     for (const Group& g : s.groups()) {
+      any[index_of(g.player)] = true;
       if (g.is_building()) continue;
+      mobile[index_of(g.player)] = true;
+      ready |= g.end <= now;
       next = std::min(next, g.end);
       if ((g.order == Order::kMove || g.order == Order::kRetreat) && now - g.start < params_.disengage_frames)
         next = std::min(next, g.start + params_.disengage_frames);
     }
+    if (ready || !any[0] || !any[1] || (!mobile[0] && !mobile[1])) return;
     if (next <= now) next = now + 1;
     const bool capped = next > limit;
     if (capped) next = std::max(limit, now);
     const float dt = static_cast<float>(next - now);
 
-    // Fights in every region in contact progress by dt.
+    // Fights in every region in contact progress by dt. Only regions holding groups of both
+    // players can be in contact (a cheap filter before the pairwise test).
     int nr = 0;
-    for (const Group& g : s.groups())
-      if (std::find(regions, regions + nr, g.region) == regions + nr) regions[nr++] = g.region;
+    std::uint8_t present[kMaxGroups];
+    for (const Group& g : s.groups()) {
+      const int k = static_cast<int>(std::find(regions, regions + nr, g.region) - regions);
+      if (k == nr) regions[nr] = g.region, present[nr++] = 0;
+      present[k] |= static_cast<std::uint8_t>(1u << index_of(g.player));
+    }
     bool deaths = false;
     for (int k = 0; k < nr && dt > 0; ++k) {
-      if (!in_contact(s, regions[k])) continue;
-      CombatInput in;
+      if (present[k] != 3 || !in_contact(s, regions[k])) continue;
       build_input(s, regions[k], in);
       combat_->prepare(in);
       combat_->simulate(in, dt);
@@ -290,11 +300,13 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
 
     // Completed orders.
     int nd = 0;
+    bool completed = false;
     for (Group& g : s.groups()) {
       if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.start + params_.disengage_frames == next &&
           std::find(regions, regions + nd, g.region) == regions + nd)
         regions[nd++] = g.region;  // it just left the fight in its source region
       if (g.is_building() || g.end > next) continue;
+      completed = true;
       if (g.order == Order::kMove || g.order == Order::kRetreat) {
         if (std::find(regions, regions + nd, g.target) == regions + nd) regions[nd++] = g.target;
         g.region = g.target;
@@ -312,7 +324,8 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
       for (const Group& g : s.groups()) has_attack |= g.order == Order::kAttack && g.region == regions[k] && g.end > next;
       if (has_attack) schedule_attacks(s, regions[k]);
     }
-    s.merge_groups();
+    // Groups can only become mergeable when an order completed or a fight changed them.
+    if (completed || deaths) s.merge_groups();
   }
 }
 
