@@ -18,5 +18,6 @@ Command register_combat(CLI::App& app);
 Command register_fidelity(CLI::App& app);
 Command register_map(CLI::App& app);
 Command register_plan(CLI::App& app);
+Command register_arena(CLI::App& app);
 
 }  // namespace staralgo::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       staralgo::cli::register_fidelity(app),
       staralgo::cli::register_map(app),
       staralgo::cli::register_plan(app),
+      staralgo::cli::register_arena(app),
   };
   try {
     app.parse(argc, argv);

@@ -1,0 +1,80 @@
+// Arena: whole games on the abstract model between two planner configurations, so planners live
+// with the consequences of their plans — reproducibly.
+//
+// The world is a GameState advanced by its own ForwardModel (its combat model may differ from
+// the planners'), with optional seeded noise on fight outcomes and travel times. Every
+// `decision_interval` frames each side gets a fog-free Snapshot through the public Planner API
+// (every own mobile group is a squad; the squad id is the group's index), plans within the
+// budget, and its orders are applied to the groups that may take new orders: ready groups and
+// idle ones (holding is interruptible; moves and attacks run until they complete). Groups that
+// become ready between decisions hold until the next one. Production adds units at frames
+// start + k * every while the side still has a building. A game ends when a side has no units
+// and no buildings, when neither side has mobile units, or at the scenario's frame limit —
+// then decided by the destroy-score balance (|balance| < draw_margin is a draw).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "staralgo/planner/planner.h"
+#include "staralgo/planner/scenario.h"
+
+namespace staralgo::planner {
+
+struct ArenaConfig {
+  Frame decision_interval = 24;     ///< frames between planner calls (24 = 1 s)
+  double budget_ms = 5;             ///< wall-clock budget per call (0: none)
+  std::uint64_t iterations = 0;     ///< iteration / node cap per call (0: none); with budget_ms 0: deterministic
+  model::ModelParams world;         ///< the world's rules (combat model...)
+  double combat_noise = 0;          ///< each fighting group's pool is scaled by 1 + U(-x, x) per decision
+  double travel_noise = 0;          ///< each move's duration is scaled by 1 + U(-x, x)
+  double draw_margin = 0.05;        ///< |destroy-score balance| below this at the limit is a draw
+  std::uint64_t seed = 1;
+  void validate() const;            ///< throws InvalidArgument naming the bad field
+};
+
+struct GameRecord {
+  int winner = -1;                  ///< 0 = player A, 1 = player B, -1 = draw
+  int a_side = 0;                   ///< the scenario side A played
+  std::string scenario;
+  std::uint64_t seed = 0;
+  Frame frames = 0;                 ///< frames played
+  double balance_a = 0;             ///< destroy-score balance at the end, A's view, [-1, 1]
+  bool by_limit = false;            ///< decided at the frame limit
+  int decisions = 0;                ///< planner calls per side
+  std::uint64_t a_iterations = 0, b_iterations = 0;
+  std::int64_t a_max_us = 0, b_max_us = 0;  ///< slowest planner call of each side
+};
+
+struct MatchResult {
+  int games = 0, a_wins = 0, b_wins = 0, draws = 0;
+  double score_a = 0;               ///< (wins + draws / 2) / games
+  double ci95_low = 0, ci95_high = 0;  ///< normal approximation on per-game scores
+  double elo = 0;                   ///< Elo difference of A over B (clamped at +-800)
+  std::vector<GameRecord> records;
+};
+
+/// Plays one game: player A (config `a`) takes scenario side `a_side`. Deterministic for a
+/// seed when both budgets are iteration caps (budget_ms = 0).
+GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, const PlannerConfig& a,
+                     const PlannerConfig& b, int a_side, const ArenaConfig& config);
+
+struct MatchPlan {
+  std::vector<Scenario> scenarios;              ///< games cycle through them (pairs of swapped sides)
+  std::vector<const model::RegionGraph*> graphs;  ///< the graph of each scenario
+  int games = 10;
+  int jobs = 1;                                 ///< games played at once
+  /// Called after each game (from the calling thread), for progress lines.
+  std::function<void(const MatchResult&, int total)> progress;
+};
+
+/// Plays `games` games: game i uses scenario (i / 2) % n, seed config.seed + i / 2, and A takes
+/// side i % 2 (so every seed is played from both sides).
+MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const PlannerConfig& b, const ArenaConfig& config);
+
+/// Score, confidence interval and Elo of a result's records (fills the summary fields).
+void summarize(MatchResult& r);
+
+}  // namespace staralgo::planner

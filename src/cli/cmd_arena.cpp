@@ -1,0 +1,156 @@
+// `staralgo arena --scenario S.json [--scenario ...] [--map FILE] --a SPEC --b SPEC --games N
+//  --budget-ms B [--iterations N] [--threads T] [--seed S] [--interval K] [--jobs J]
+//  [--world-combat M] [--combat-noise X] [--travel-noise X] [--log games.jsonl] [--json]`
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "map_source.h"
+#include "planner_options.h"
+#include "staralgo/core/clock.h"
+#include "staralgo/core/error.h"
+#include "staralgo/planner/arena.h"
+
+namespace staralgo::cli {
+
+namespace {
+
+struct ArenaOptions {
+  std::vector<std::string> scenarios;
+  std::string map, a = "mctscd", b = "attack-nearest", world_combat, log;
+  int games = 10, threads = 0, jobs = 1, interval = 24;
+  double budget_ms = 5, combat_noise = 0, travel_noise = 0;
+  std::uint64_t iterations = 0;
+  long long seed = 1;
+  bool json = false, quiet = false;
+};
+
+model::CombatModelKind parse_combat(const std::string& s) {
+  if (s == "sustained") return model::CombatModelKind::kSustained;
+  if (s == "decreased") return model::CombatModelKind::kDecreased;
+  if (s == "lanchester") return model::CombatModelKind::kLanchester;
+  throw InvalidArgument(fmt::format("--world-combat '{}': expected sustained, decreased or lanchester", s));
+}
+
+int run_arena(const ArenaOptions& o) {
+  planner::MatchPlan mp;
+  std::vector<std::unique_ptr<MapSource>> maps;
+  for (const std::string& path : o.scenarios) {
+    const std::string map_path = pick_map(o.scenarios.size() == 1 ? o.map : std::string(), path);
+    MapSource* m = nullptr;
+    for (auto& have : maps)
+      if (have->path == map_path) m = have.get();
+    if (!m) {
+      maps.push_back(std::make_unique<MapSource>(load_map_source(map_path)));
+      m = maps.back().get();
+    }
+    mp.scenarios.push_back(planner::load_scenario(path, m->graph));
+    mp.graphs.push_back(&m->graph);
+  }
+  mp.games = o.games;
+  mp.jobs = o.jobs;
+  planner::PlannerConfig a, b;
+  apply_spec(o.a, a);
+  apply_spec(o.b, b);
+  if (o.threads > 0) a.threads = b.threads = o.threads;
+  planner::ArenaConfig cfg;
+  cfg.budget_ms = o.budget_ms;
+  cfg.iterations = o.iterations;
+  cfg.decision_interval = o.interval;
+  cfg.combat_noise = o.combat_noise;
+  cfg.travel_noise = o.travel_noise;
+  cfg.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.world_combat.empty()) cfg.world.combat = parse_combat(o.world_combat);
+
+  const std::int64_t t0 = now_ns();
+  mp.progress = [&](const planner::MatchResult& r, int total) {
+    if (o.quiet) return;
+    const double elapsed = (now_ns() - t0) / 1e9;
+    const double left = r.games ? elapsed / r.games * (total - r.games) : 0;
+    std::fprintf(stderr, "\rarena: %d/%d games  A %d  B %d  draws %d  score %.3f  elapsed %.0f s  left ~%.0f s   ", r.games, total,
+                 r.a_wins, r.b_wins, r.draws, r.score_a, elapsed, left);
+    if (r.games == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+  const planner::MatchResult r = planner::play_match(mp, a, b, cfg);
+
+  if (!o.log.empty()) {
+    std::ofstream f(o.log);
+    if (!f) throw Error(fmt::format("{}: cannot write the game log", o.log));
+    for (std::size_t i = 0; i < r.records.size(); ++i) {
+      const auto& g = r.records[i];
+      nlohmann::ordered_json j = {{"game", i},           {"scenario", g.scenario},   {"seed", g.seed},
+                                  {"a_side", g.a_side},  {"winner", g.winner == 0 ? "A" : g.winner == 1 ? "B" : "draw"},
+                                  {"frames", g.frames},  {"by_limit", g.by_limit},   {"balance_a", g.balance_a},
+                                  {"decisions", g.decisions}, {"a_iterations", g.a_iterations}, {"b_iterations", g.b_iterations},
+                                  {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us}};
+      f << j.dump() << "\n";
+    }
+  }
+  std::int64_t a_max = 0, b_max = 0;
+  std::uint64_t a_it = 0, b_it = 0, decisions = 0;
+  for (const auto& g : r.records) {
+    a_max = std::max(a_max, g.a_max_us), b_max = std::max(b_max, g.b_max_us);
+    a_it += g.a_iterations, b_it += g.b_iterations, decisions += static_cast<std::uint64_t>(g.decisions);
+  }
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["a"] = o.a;
+    j["b"] = o.b;
+    j["scenarios"] = o.scenarios;
+    j["budget_ms"] = o.budget_ms;
+    j["games"] = r.games;
+    j["a_wins"] = r.a_wins;
+    j["b_wins"] = r.b_wins;
+    j["draws"] = r.draws;
+    j["score_a"] = r.score_a;
+    j["ci95"] = {r.ci95_low, r.ci95_high};
+    j["elo"] = r.elo;
+    j["decisions"] = decisions;
+    j["a_iterations_per_call"] = decisions ? static_cast<double>(a_it) / decisions : 0.0;
+    j["b_iterations_per_call"] = decisions ? static_cast<double>(b_it) / decisions : 0.0;
+    j["a_max_call_us"] = a_max;
+    j["b_max_call_us"] = b_max;
+    fmt::print("{}\n", j.dump());
+    return 0;
+  }
+  fmt::print("A = {}  vs  B = {}: {} games, budget {} ms{}\n", o.a, o.b, r.games, o.budget_ms,
+             o.iterations ? fmt::format(", {} iterations", o.iterations) : "");
+  fmt::print("A wins {}, B wins {}, draws {}; score A {:.3f} (95% CI {:.3f}..{:.3f}), Elo {:+.0f}\n", r.a_wins, r.b_wins, r.draws,
+             r.score_a, r.ci95_low, r.ci95_high, r.elo);
+  fmt::print("per call: A {:.0f} iterations (slowest {} us), B {:.0f} iterations (slowest {} us)\n",
+             decisions ? static_cast<double>(a_it) / decisions : 0.0, a_max, decisions ? static_cast<double>(b_it) / decisions : 0.0,
+             b_max);
+  return 0;
+}
+
+}  // namespace
+
+Command register_arena(CLI::App& app) {
+  auto o = std::make_shared<ArenaOptions>();
+  auto* sub = app.add_subcommand("arena", "Play games between two planners on the abstract model");
+  sub->add_option("--scenario", o->scenarios, "Scenario JSON (repeat for several; games cycle through them)")->required();
+  sub->add_option("--map", o->map, "Map for a single scenario (default: the scenario's own)");
+  sub->add_option("--a", o->a, "Player A: algo[:key=value,...]");
+  sub->add_option("--b", o->b, "Player B: algo[:key=value,...]");
+  sub->add_option("--games", o->games, "Games (sides alternate; pairs share a seed)")->check(CLI::Range(1, 100000));
+  sub->add_option("--budget-ms", o->budget_ms, "Budget per planner call in ms (0: iteration caps only)");
+  sub->add_option("--iterations", o->iterations, "Iteration/node cap per call");
+  sub->add_option("--threads", o->threads, "Search workers of both planners");
+  sub->add_option("--seed", o->seed, "Base seed");
+  sub->add_option("--interval", o->interval, "Frames between planner calls");
+  sub->add_option("--jobs", o->jobs, "Games played at once")->check(CLI::Range(1, 64));
+  sub->add_option("--world-combat", o->world_combat, "The world's combat model: sustained, decreased, lanchester");
+  sub->add_option("--combat-noise", o->combat_noise, "Fight outcome noise x: pools scaled by 1+U(-x,x) per call");
+  sub->add_option("--travel-noise", o->travel_noise, "Travel time noise x: durations scaled by 1+U(-x,x)");
+  sub->add_option("--log", o->log, "Write one JSON line per game here");
+  sub->add_flag("--quiet", o->quiet, "No progress line");
+  sub->add_flag("--json", o->json, "Print JSON");
+  return {sub, [o] { return run_arena(*o); }};
+}
+
+}  // namespace staralgo::cli

@@ -1,0 +1,336 @@
+#include "staralgo/planner/arena.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "staralgo/core/error.h"
+#include "staralgo/core/rng.h"
+#include "staralgo/model/evaluation.h"
+
+namespace staralgo::planner {
+
+void ArenaConfig::validate() const {
+  auto bad = [](const char* field, auto v, const char* why) {
+    throw InvalidArgument(fmt::format("ArenaConfig.{} = {}: {}", field, v, why));
+  };
+  if (decision_interval < 1 || decision_interval > 24 * 60) bad("decision_interval", decision_interval, "must be in 1..1440 frames");
+  if (!(budget_ms >= 0 && budget_ms <= 60000)) bad("budget_ms", budget_ms, "must be in [0, 60000]");
+  if (budget_ms == 0 && iterations == 0) bad("budget_ms", budget_ms, "0 needs an iteration cap");
+  if (!(combat_noise >= 0 && combat_noise < 1)) bad("combat_noise", combat_noise, "must be in [0, 1)");
+  if (!(travel_noise >= 0 && travel_noise < 1)) bad("travel_noise", travel_noise, "must be in [0, 1)");
+  if (!(draw_margin >= 0 && draw_margin < 1)) bad("draw_margin", draw_margin, "must be in [0, 1)");
+  world.validate();
+}
+
+namespace {
+
+using model::GameState;
+using model::Group;
+using model::Order;
+
+Player player_of(int side) { return side == 0 ? Player::kMax : Player::kMin; }
+
+class Game {
+ public:
+  Game(const Scenario& sc, const model::RegionGraph& graph, const ArenaConfig& cfg)
+      : sc_(sc), cfg_(cfg), cat_(model::UnitCatalog::standard()),
+        wm_(cat_, graph, {sc.sides[0].upgrades, sc.sides[1].upgrades}, cfg.world), rng_(cfg.seed, 0xA2E7A) {
+    w_.set_frame(sc.frame);
+    for (int side = 0; side < 2; ++side) {
+      for (const SquadObservation& q : sc.sides[side].squads)
+        for (const UnitObservation& u : q.units) add(side, u);
+      for (const UnitObservation& u : sc.sides[side].buildings) add(side, u);
+      for (const Production& p : sc.sides[side].production) next_production_[side].push_back(p.start);
+    }
+    wm_.normalize_root(w_);
+  }
+
+  GameRecord play(Planner& a, Planner& b, int a_side) {
+    GameRecord rec;
+    rec.a_side = a_side;
+    rec.scenario = sc_.name;
+    rec.seed = cfg_.seed;
+    Planner* side_planner[2] = {a_side == 0 ? &a : &b, a_side == 0 ? &b : &a};
+    Frame next_decision = w_.frame();
+    int eliminated = -1;
+    while (true) {
+      eliminated = eliminated_side();
+      if (eliminated >= 0 || w_.frame() >= sc_.frame_limit || !any_mobile()) break;
+      const Frame now = w_.frame();
+      produce(now);
+      if (now >= next_decision) {
+        perturb_fights();
+        for (int side = 0; side < 2; ++side) {
+          const Plan plan = side_planner[side]->plan(snapshot(side), budget());
+          apply(side, plan);
+          const bool is_a = (side == a_side);
+          (is_a ? rec.a_iterations : rec.b_iterations) += plan.stats.iterations;
+          auto& mx = is_a ? rec.a_max_us : rec.b_max_us;
+          mx = std::max(mx, plan.stats.elapsed_us);
+        }
+        ++rec.decisions;
+        next_decision = now + cfg_.decision_interval;
+      }
+      Frame target = std::min(next_decision, sc_.frame_limit);
+      for (int side = 0; side < 2; ++side)
+        for (Frame f : next_production_[side]) target = std::min(target, std::max(f, now + 1));
+      wm_.advance(w_, target);
+      if (w_.frame() < target) hold_ready(next_decision);
+    }
+    rec.frames = w_.frame() - sc_.frame;
+    const double v = model::DestroyScoreEvaluation().value(wm_, w_);
+    rec.balance_a = a_side == 0 ? v : -v;
+    if (eliminated >= 0) {
+      const int winner_side = 1 - eliminated;
+      rec.winner = winner_side == a_side ? 0 : 1;
+    } else {
+      rec.by_limit = w_.frame() >= sc_.frame_limit;
+      rec.winner = rec.balance_a > cfg_.draw_margin ? 0 : (rec.balance_a < -cfg_.draw_margin ? 1 : -1);
+    }
+    return rec;
+  }
+
+ private:
+  void add(int side, const UnitObservation& u) {
+    const model::UnitType& t = u.type_id >= 0 ? cat_.type(static_cast<UnitTypeId>(u.type_id)) : cat_.by_name(u.type);
+    if (!t.is_plannable) return;
+    Group g = wm_.make_group(player_of(side), t.id, u.count, u.region, w_.frame());
+    if (u.hit_points || u.shields)
+      g.hp = std::max<HitPoints>(1, hp_from_points(u.hit_points.value_or(static_cast<float>(t.hit_points)) +
+                                                   u.shields.value_or(static_cast<float>(t.shields))));
+    if (!w_.add(g)) throw CapacityError(fmt::format("arena: scenario '{}' needs more than {} groups", sc_.name, model::kMaxGroups));
+  }
+
+  SearchBudget budget() const {
+    SearchBudget b = cfg_.budget_ms > 0 ? SearchBudget::millis(cfg_.budget_ms) : SearchBudget{};
+    b.iterations = cfg_.iterations;
+    return b;
+  }
+
+  int eliminated_side() const {
+    bool any[2] = {false, false};
+    for (const Group& g : w_.groups()) any[index_of(g.player)] = true;
+    if (!any[0] && !any[1]) return -1;  // both gone at once: decided by score (a draw)
+    return !any[0] ? 0 : (!any[1] ? 1 : -1);
+  }
+  bool any_mobile() const {
+    for (const Group& g : w_.groups())
+      if (!g.is_building()) return true;
+    return false;
+  }
+
+  void produce(Frame now) {
+    for (int side = 0; side < 2; ++side) {
+      bool has_building = false;
+      for (const Group& g : w_.groups()) has_building |= g.player == player_of(side) && g.is_building();
+      for (std::size_t i = 0; i < next_production_[side].size(); ++i) {
+        Frame& next = next_production_[side][i];
+        const Production& p = sc_.sides[side].production[i];
+        while (next <= now) {
+          if (has_building)
+            for (const UnitObservation& u : p.units)
+              if (!w_.full()) add(side, u);
+          next += p.every;
+        }
+      }
+    }
+    w_.merge_groups();
+  }
+
+  // What `side` observes: every own mobile group as a squad (id = its index), own buildings,
+  // every enemy group (fog-free).
+  Snapshot snapshot(int side) const {
+    Snapshot s;
+    s.frame = w_.frame();
+    s.own_upgrades = sc_.sides[side].upgrades;
+    s.enemy_upgrades = sc_.sides[1 - side].upgrades;
+    const Player me = player_of(side);
+    for (int i = 0; i < w_.size(); ++i) {
+      const Group& g = w_.group(i);
+      const model::UnitType& t = cat_.type(g.type);
+      UnitObservation u;
+      u.type_id = g.type;
+      u.count = g.count;
+      u.region = g.region;
+      const double pool = hp_to_points(g.hp);
+      const double hp = std::clamp(pool, 1.0 / kHpOne, static_cast<double>(t.hit_points));
+      u.hit_points = static_cast<float>(hp);
+      u.shields = static_cast<float>(std::clamp(pool - hp, 0.0, static_cast<double>(t.shields)));
+      if (g.player != me) {
+        u.last_seen = s.frame;
+        s.enemies.push_back(u);
+      } else if (g.is_building()) {
+        s.own_buildings.push_back(u);
+      } else {
+        s.squads.push_back({i, {u}});
+      }
+    }
+    return s;
+  }
+
+  void apply(int side, const Plan& plan) {
+    const Player p = player_of(side);
+    const Frame now = w_.frame();
+    model::GroupAction acts[model::kMaxGroups];
+    int n = 0;
+    for (const SquadOrder& o : plan.orders) {
+      if (o.squad < 0 || o.squad >= w_.size()) continue;
+      const Group& g = w_.group(o.squad);
+      if (g.player != p || g.is_building() || !(g.end <= now || g.order == Order::kIdle)) continue;
+      model::Action legal[model::kMaxActionsPerGroup];
+      const int k = wm_.legal_actions(w_, o.squad, legal);
+      const model::Action want{o.order, o.target_region};
+      model::Action chosen = legal[0];
+      for (int i = 0; i < k; ++i)
+        if (legal[i] == want) chosen = want;
+      acts[n++] = {static_cast<std::int16_t>(o.squad), chosen};
+    }
+    if (n == 0) return;
+    wm_.apply(w_, p, {acts, static_cast<std::size_t>(n)});
+    if (cfg_.travel_noise > 0)
+      for (int i = 0; i < n; ++i) {
+        Group& g = w_.group(acts[i].group);
+        if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.start == now && g.end < kFrameNever) {
+          const double f = 1.0 + cfg_.travel_noise * (2.0 * rng_.uniform() - 1.0);
+          g.end = now + std::max<Frame>(1, static_cast<Frame>(std::lround((g.end - now) * f)));
+        }
+      }
+  }
+
+  void perturb_fights() {
+    if (cfg_.combat_noise <= 0) return;
+    for (Group& g : w_.groups()) {
+      if (!wm_.in_contact(w_, g.region)) continue;
+      const double f = 1.0 + cfg_.combat_noise * (2.0 * rng_.uniform() - 1.0);
+      const HitPoints max_pool = cat_.type(g.type).max_pool() * kHpOne;
+      g.hp = std::clamp<HitPoints>(static_cast<HitPoints>(std::lround(g.hp * f)), 1, max_pool);
+    }
+  }
+
+  void hold_ready(Frame until) {
+    const Frame now = w_.frame();
+    for (Group& g : w_.groups()) {
+      if (g.is_building() || g.end > now) continue;
+      g.order = Order::kIdle;
+      g.target = g.region;
+      g.start = now;
+      g.end = std::max(until, now + 1);
+    }
+  }
+
+  const Scenario& sc_;
+  const ArenaConfig& cfg_;
+  const model::UnitCatalog& cat_;
+  model::ForwardModel wm_;
+  GameState w_;
+  Rng rng_;
+  std::array<std::vector<Frame>, 2> next_production_;
+};
+
+}  // namespace
+
+GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, const PlannerConfig& a, const PlannerConfig& b,
+                     int a_side, const ArenaConfig& config) {
+  config.validate();
+  if (a_side != 0 && a_side != 1) throw InvalidArgument(fmt::format("play_game: a_side {} is not 0 or 1", a_side));
+  Planner pa(graph, a), pb(graph, b);
+  Game game(scenario, graph, config);
+  return game.play(pa, pb, a_side);
+}
+
+void summarize(MatchResult& r) {
+  r.games = static_cast<int>(r.records.size());
+  r.a_wins = r.b_wins = r.draws = 0;
+  for (const GameRecord& g : r.records) (g.winner == 0 ? r.a_wins : g.winner == 1 ? r.b_wins : r.draws)++;
+  if (r.games == 0) return;
+  const double n = r.games;
+  r.score_a = (r.a_wins + 0.5 * r.draws) / n;
+  double var = 0;
+  for (const GameRecord& g : r.records) {
+    const double x = g.winner == 0 ? 1.0 : g.winner == 1 ? 0.0 : 0.5;
+    var += (x - r.score_a) * (x - r.score_a);
+  }
+  const double se = r.games > 1 ? std::sqrt(var / (n - 1) / n) : 0.5;
+  r.ci95_low = std::max(0.0, r.score_a - 1.96 * se);
+  r.ci95_high = std::min(1.0, r.score_a + 1.96 * se);
+  const double s = std::clamp(r.score_a, 1e-3, 1 - 1e-3);
+  r.elo = std::clamp(-400.0 * std::log10(1.0 / s - 1.0), -800.0, 800.0);
+}
+
+MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const PlannerConfig& b, const ArenaConfig& config) {
+  config.validate();
+  a.validate();
+  b.validate();
+  if (plan.scenarios.empty() || plan.scenarios.size() != plan.graphs.size())
+    throw InvalidArgument("play_match: needs at least one scenario, each with its graph");
+  if (plan.games < 1 || plan.games > 100000) throw InvalidArgument(fmt::format("play_match: games {} is outside 1..100000", plan.games));
+  if (plan.jobs < 1 || plan.jobs > 64) throw InvalidArgument(fmt::format("play_match: jobs {} is outside 1..64", plan.jobs));
+
+  // Game i: scenario (i / 2) % n, world seed config.seed + i / 2, A on side i % 2.
+  auto play_one = [&](int i) {
+    const std::size_t sc = static_cast<std::size_t>(i / 2) % plan.scenarios.size();
+    ArenaConfig c = config;
+    c.seed = config.seed + static_cast<std::uint64_t>(i / 2);
+    PlannerConfig pa = a, pb = b;
+    pa.seed = a.seed + static_cast<std::uint64_t>(i);
+    pb.seed = b.seed + static_cast<std::uint64_t>(i) + 7919;
+    return play_game(plan.scenarios[sc], *plan.graphs[sc], pa, pb, i % 2, c);
+  };
+  std::vector<GameRecord> records(static_cast<std::size_t>(plan.games));
+  std::vector<char> done(records.size(), 0);
+  std::atomic<int> next{0};
+  std::mutex mu;
+  std::condition_variable cv;
+  int finished = 0;
+  std::exception_ptr error;
+  // Workers take games in order; the calling thread reports progress as games finish.
+  auto worker = [&] {
+    for (int i; (i = next.fetch_add(1)) < plan.games;) {
+      GameRecord r;
+      try {
+        r = play_one(i);
+      } catch (...) {
+        std::lock_guard lk(mu);
+        if (!error) error = std::current_exception();
+        next.store(plan.games);
+      }
+      {
+        std::lock_guard lk(mu);
+        records[static_cast<std::size_t>(i)] = std::move(r);
+        done[static_cast<std::size_t>(i)] = 1;
+        ++finished;
+      }
+      cv.notify_all();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::min(plan.jobs, plan.games); ++j) threads.emplace_back(worker);
+  for (int reported = 0; reported < plan.games;) {
+    MatchResult partial;
+    {
+      std::unique_lock lk(mu);
+      cv.wait(lk, [&] { return finished > reported || error; });
+      if (error) break;
+      reported = finished;
+      for (std::size_t k = 0; k < records.size(); ++k)
+        if (done[k]) partial.records.push_back(records[k]);
+    }
+    summarize(partial);
+    if (plan.progress) plan.progress(partial, plan.games);
+  }
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  MatchResult r;
+  r.records = std::move(records);
+  summarize(r);
+  return r;
+}
+
+}  // namespace staralgo::planner

@@ -1,0 +1,131 @@
+// The arena: determinism under iteration caps, the obvious outcome of an attack against a
+// planner that only holds, production, and the match summary.
+#include <gtest/gtest.h>
+
+#include "model/test_graphs.h"
+#include "staralgo/core/error.h"
+#include "staralgo/planner/arena.h"
+
+namespace staralgo::planner {
+namespace {
+
+// Side 0: a big Terran bio army next to the enemy base; side 1: a few zerglings at home.
+Scenario lopsided(const model::RegionGraph& g) {
+  return parse_scenario(R"({"name": "lopsided", "frame_limit": 9000, "sides": [
+      {"buildings": [{"type": "Terran_Command_Center", "at": {"start": 0}}],
+       "squads": [{"id": 1, "at": {"region": 10}, "units": [{"type": "Terran_Marine", "count": 20}, {"type": "Terran_Medic", "count": 4}]}]},
+      {"buildings": [{"type": "Zerg_Hatchery", "at": {"start": 1}}],
+       "squads": [{"id": 1, "at": {"start": 1}, "units": [{"type": "Zerg_Zergling", "count": 6}]}],
+       "production": [{"every": 720, "at": {"start": 1}, "units": [{"type": "Zerg_Zergling", "count": 2}]}]}]})",
+                        g);
+}
+
+PlannerConfig algo(const char* name) {
+  PlannerConfig c;
+  c.algorithm = name;
+  return c;
+}
+
+ArenaConfig capped(std::uint64_t iterations) {
+  ArenaConfig c;
+  c.budget_ms = 0;
+  c.iterations = iterations;
+  c.combat_noise = 0.1;
+  c.travel_noise = 0.1;
+  return c;
+}
+
+TEST(Arena, AttackBeatsHoldWhenAttackingWins) {
+  const model::RegionGraph g = test::grid_graph();
+  const Scenario s = lopsided(g);
+  const GameRecord r = play_game(s, g, algo("attack-nearest"), algo("hold"), 0, capped(1));
+  EXPECT_EQ(r.winner, 0);
+  EXPECT_FALSE(r.by_limit) << "the attacker should destroy the base before the limit";
+  EXPECT_DOUBLE_EQ(r.balance_a, 1.0);
+  EXPECT_GT(r.decisions, 0);
+  // Holding with the big army instead wins only on points at the limit (production keeps coming).
+  const GameRecord h = play_game(s, g, algo("hold"), algo("hold"), 0, capped(1));
+  EXPECT_TRUE(h.by_limit);
+}
+
+TEST(Arena, SearchPlayersBeatHoldToo) {
+  const model::RegionGraph g = test::grid_graph();
+  const Scenario s = lopsided(g);
+  for (const char* a : {"mctscd", "negamax", "simulate-retreat"}) {
+    const GameRecord r = play_game(s, g, algo(a), algo("hold"), 0, capped(100));
+    EXPECT_EQ(r.winner, 0) << a;
+  }
+}
+
+TEST(Arena, CappedGamesAreDeterministic) {
+  const model::RegionGraph g = test::grid_graph();
+  const Scenario s = lopsided(g);
+  const GameRecord a = play_game(s, g, algo("mctscd"), algo("random"), 1, capped(20));
+  const GameRecord b = play_game(s, g, algo("mctscd"), algo("random"), 1, capped(20));
+  EXPECT_EQ(a.winner, b.winner);
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_DOUBLE_EQ(a.balance_a, b.balance_a);
+  EXPECT_EQ(a.a_iterations, b.a_iterations);
+}
+
+TEST(Arena, MatchesAlternateSidesAndSummarize) {
+  const model::RegionGraph g = test::grid_graph();
+  MatchPlan mp;
+  mp.scenarios = {lopsided(g)};
+  mp.graphs = {&g};
+  mp.games = 6;
+  mp.jobs = 2;
+  int calls = 0, last_reported = 0;
+  mp.progress = [&](const MatchResult& r, int total) {
+    ++calls;
+    EXPECT_EQ(total, 6);
+    EXPECT_GT(r.games, last_reported);  // games finishing together are reported together
+    last_reported = r.games;
+  };
+  const MatchResult r = play_match(mp, algo("attack-nearest"), algo("hold"), capped(1));
+  EXPECT_EQ(r.games, 6);
+  EXPECT_GE(calls, 1);
+  EXPECT_EQ(last_reported, 6);
+  EXPECT_EQ(r.a_wins + r.b_wins + r.draws, 6);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(r.records[i].a_side, i % 2);
+  EXPECT_EQ(r.records[0].winner, 0);  // the strong side attacking wins
+  EXPECT_GE(r.score_a, r.ci95_low);
+  EXPECT_LE(r.score_a, r.ci95_high);
+  // Same match on one job: identical records.
+  mp.jobs = 1;
+  mp.progress = nullptr;
+  const MatchResult s = play_match(mp, algo("attack-nearest"), algo("hold"), capped(1));
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(s.records[i].frames, r.records[i].frames);
+}
+
+TEST(Arena, SummaryMath) {
+  MatchResult r;
+  for (int w : {0, 0, 0, 1, -1}) {
+    GameRecord g;
+    g.winner = w;
+    r.records.push_back(g);
+  }
+  summarize(r);
+  EXPECT_EQ(r.a_wins, 3);
+  EXPECT_EQ(r.b_wins, 1);
+  EXPECT_EQ(r.draws, 1);
+  EXPECT_DOUBLE_EQ(r.score_a, 0.7);
+  EXPECT_NEAR(r.elo, -400 * std::log10(1 / 0.7 - 1), 1e-9);
+  EXPECT_LT(r.ci95_low, 0.7);
+  EXPECT_GT(r.ci95_high, 0.7);
+}
+
+TEST(Arena, BadConfigurationsAreNamed) {
+  const model::RegionGraph g = test::grid_graph();
+  const Scenario s = lopsided(g);
+  ArenaConfig c;
+  c.budget_ms = 0;
+  EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 0, c), InvalidArgument);
+  c = ArenaConfig{};
+  c.decision_interval = 0;
+  EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 0, c), InvalidArgument);
+  EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 2, ArenaConfig{}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace staralgo::planner
