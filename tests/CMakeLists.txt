@@ -25,3 +25,23 @@ staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo:
 staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/negamax_toy_test.cpp LIBS staralgo::sched LABEL "unit;parallel")
 staralgo_test(planner_tests SOURCES planner/planner_test.cpp planner/scenario_test.cpp planner/arena_test.cpp search/rts_search_test.cpp
   LIBS staralgo::planner LABEL "unit;parallel")
+
+# The CLI end to end: the behaviour signature (see docs/benchmarks.md for when to update it),
+# a JSON plan and arena on bundled data, and clean failures on bad input.
+if(TARGET staralgo)
+  set(SA $<TARGET_FILE:staralgo>)
+  set(SC ${PROJECT_SOURCE_DIR}/data/scenarios)
+  add_test(NAME cli.bench_signature COMMAND ${SA} bench --data ${PROJECT_SOURCE_DIR}/data --expect ${PROJECT_SOURCE_DIR}/data/bench_signature.json)
+  add_test(NAME cli.plan_json COMMAND ${SA} plan --scenario ${SC}/fightingspirit-mid.json --budget-ms 0 --iterations 200 --json)
+  set_tests_properties(cli.plan_json PROPERTIES PASS_REGULAR_EXPRESSION "\"algorithm\":\"mctscd\",.*\"plan\":\\[\\{\"squad\":1,.*\"stats\":\\{\"iterations\":200")
+  add_test(NAME cli.plan_negamax COMMAND ${SA} plan --scenario ${SC}/destination-small.json --algo negamax --budget-ms 5 --json)
+  set_tests_properties(cli.plan_negamax PROPERTIES PASS_REGULAR_EXPRESSION "\"tt_hits\"")
+  add_test(NAME cli.arena_json COMMAND ${SA} arena --scenario ${SC}/fightingspirit-small.json --a attack-nearest --b hold --games 2 --budget-ms 0 --iterations 1 --json --quiet)
+  set_tests_properties(cli.arena_json PROPERTIES PASS_REGULAR_EXPRESSION "\"games\":2,\"a_wins\":[0-9]+,\"b_wins\":[0-9]+,\"draws\":[0-9]+,\"score_a\":.*\"ci95\":\\[.*\"elo\"")
+  add_test(NAME cli.bad_scenario_fails COMMAND ${SA} plan --scenario ${PROJECT_SOURCE_DIR}/data/units/bw_units.csv --map ${PROJECT_SOURCE_DIR}/data/maps/sscait/Jade.map)
+  set_tests_properties(cli.bad_scenario_fails PROPERTIES PASS_REGULAR_EXPRESSION "staralgo: error: .*malformed JSON")
+  add_test(NAME cli.unknown_algorithm_fails COMMAND ${SA} plan --scenario ${SC}/destination-small.json --algo alphago)
+  set_tests_properties(cli.unknown_algorithm_fails PROPERTIES PASS_REGULAR_EXPRESSION "unknown \\(known: mctscd")
+  set_tests_properties(cli.bench_signature cli.plan_json cli.plan_negamax cli.arena_json cli.bad_scenario_fails
+                       cli.unknown_algorithm_fails PROPERTIES LABELS "unit;cli" TIMEOUT 300)
+endif()

@@ -19,5 +19,6 @@ Command register_fidelity(CLI::App& app);
 Command register_map(CLI::App& app);
 Command register_plan(CLI::App& app);
 Command register_arena(CLI::App& app);
+Command register_bench(CLI::App& app);
 
 }  // namespace staralgo::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       staralgo::cli::register_map(app),
       staralgo::cli::register_plan(app),
       staralgo::cli::register_arena(app),
+      staralgo::cli::register_bench(app),
   };
   try {
     app.parse(argc, argv);

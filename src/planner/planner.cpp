@@ -238,6 +238,11 @@ Plan Planner::collect() {
   return p;
 }
 
+model::GameState Planner::observe(const Snapshot& snapshot) {
+  if (impl_->running) throw InvalidArgument("Planner::observe: a background search is running");
+  return impl_->observe(snapshot).state;
+}
+
 void Planner::set_region_locator(std::function<RegionId(Position)> locate) {
   if (impl_->running) throw InvalidArgument("Planner::set_region_locator: a background search is running");
   impl_->locate = std::move(locate);

@@ -76,6 +76,10 @@ class Planner {
   /// stopped (one search slice at most). Rethrows an exception the worker caught.
   Plan collect();
 
+  /// The abstract state a search would start from for `snapshot` (normalised, kMax = the bot),
+  /// for tools, benches and research. Throws like plan(). Not while async runs.
+  model::GameState observe(const Snapshot& snapshot);
+
   /// Maps pixel positions to regions (e.g. BWEM's area at a tile, or MapAnalysis::region_at).
   /// Without one, a position goes to the region with the nearest centre. Not while async runs.
   void set_region_locator(std::function<RegionId(Position)> locate);

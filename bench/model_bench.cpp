@@ -1,0 +1,84 @@
+// Google Benchmark micro-benchmarks of the model and map analysis: state copy, one decision step,
+// one combat per model, a 512 x 512 map analysis, and the raw playout rate.
+#include <benchmark/benchmark.h>
+
+#include "bench_common.h"
+#include "staralgo/model/fight.h"
+
+namespace staralgo::bench {
+namespace {
+
+void BM_StateCopy(benchmark::State& st) {
+  const model::GameState& root = mid_problem().root;
+  model::GameState copy;
+  for (auto _ : st) {
+    copy = root;
+    benchmark::DoNotOptimize(copy);
+  }
+  st.counters["groups"] = root.size();
+  st.counters["bytes"] = static_cast<double>(8 + sizeof(model::Group) * static_cast<std::size_t>(root.size()));
+}
+BENCHMARK(BM_StateCopy);
+
+// One decision: collect choices, sample the prior, apply, advance to the next decision.
+void BM_DecisionStep(benchmark::State& st) {
+  Problem& p = mid_problem();
+  const model::RtsGame& g = *p.game;
+  model::ChoiceSet moves;
+  model::JointAction mv;
+  Rng rng(7);
+  model::GameState s = p.root;
+  std::uint64_t steps = 0;
+  for (auto _ : st) {
+    if (g.terminal(s) || s.frame() > p.root.frame() + 2880) s = p.root;
+    Player who = g.to_move(s);
+    if (who == Player::kNone) {
+      g.advance(s, kFrameNever);
+      continue;
+    }
+    g.moves(s, who, moves);
+    g.sample_policy(s, moves, rng, mv);
+    g.apply(s, moves, mv);
+    ++steps;
+  }
+  st.SetItemsProcessed(static_cast<std::int64_t>(steps));
+}
+BENCHMARK(BM_DecisionStep);
+
+void BM_Combat(benchmark::State& st) {
+  const auto& cat = model::UnitCatalog::standard();
+  const model::Army a = model::parse_army(cat, "16 Terran_Marine, 4 Terran_Medic, 4 Terran_Siege_Tank_Tank_Mode, 2 Terran_Goliath");
+  const model::Army b = model::parse_army(cat, "8 Protoss_Zealot, 10 Protoss_Dragoon, 1 Protoss_Reaver, 2 Protoss_Archon");
+  model::FightOptions o;
+  o.model = static_cast<model::CombatModelKind>(st.range(0));
+  for (auto _ : st) benchmark::DoNotOptimize(model::simulate_fight(cat, a, b, o));
+  st.SetLabel(model::to_string(o.model));
+}
+BENCHMARK(BM_Combat)->Arg(0)->Arg(1)->Arg(2);
+
+void BM_MapAnalysis512(benchmark::State& st) {
+  const mapping::WalkGrid grid = mapping::load_map(data_path("maps/sscait/FightingSpirit.map"));
+  for (auto _ : st) benchmark::DoNotOptimize(mapping::analyze(grid));
+  st.counters["cells"] = static_cast<double>(grid.width) * grid.height;
+  st.SetLabel(std::to_string(grid.width) + "x" + std::to_string(grid.height));
+}
+BENCHMARK(BM_MapAnalysis512)->Unit(benchmark::kMillisecond);
+
+void BM_RawPlayout(benchmark::State& st) {
+  Problem& p = st.range(0) ? mid_problem() : small_problem();
+  model::ChoiceSet moves;
+  model::JointAction mv;
+  Rng rng(3);
+  for (auto _ : st) {
+    model::GameState s = p.root;
+    raw_playout(*p.game, s, 2880, rng, moves, mv);
+    benchmark::DoNotOptimize(s);
+  }
+  st.SetLabel(p.name);
+}
+BENCHMARK(BM_RawPlayout)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace staralgo::bench
+
+BENCHMARK_MAIN();

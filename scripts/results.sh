@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Reproduces the tables of docs/results.md: arena matches over every bundled scenario.
+# Usage: scripts/results.sh BUDGET_MS GAMES [OUT_DIR]   (needs a release build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+B=${1:-5}; N=${2:-100}; OUT=${3:-build/results}
+mkdir -p "$OUT"
+BIN=./build/release/src/cli/staralgo
+SC=()
+for f in data/scenarios/*.json; do SC+=(--scenario "$f"); done
+run() {  # name a b [extra...]
+  local name=$1 a=$2 b=$3; shift 3
+  echo "== $name: $a vs $b, $N games, ${B} ms" >&2
+  "$BIN" arena "${SC[@]}" --a "$a" --b "$b" --games "$N" --budget-ms "$B" --jobs 2 --combat-noise 0.1 --travel-noise 0.1 \
+    --log "$OUT/$name-${B}ms.jsonl" --json "$@" | tee "$OUT/$name-${B}ms.json"
+}
+case "${4:-pairings}" in
+  pairings)
+    run mctscd-negamax mctscd negamax
+    run mctscd-simret mctscd simulate-retreat
+    run mctscd-attack mctscd attack-nearest
+    run mctscd-random mctscd random
+    run negamax-simret negamax simulate-retreat
+    run negamax-random negamax random
+    ;;
+  threads)
+    run mctscd2-mctscd1 mctscd:threads=2 mctscd:threads=1
+    ;;
+esac
