@@ -5,9 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-5}; N=${2:-100}; OUT=${3:-build/results}
 mkdir -p "$OUT"
-BIN=./build/release/src/cli/staralgo
+BIN=${BIN:-./build/release/src/cli/staralgo}
 SC=()
-for f in data/scenarios/*.json; do SC+=(--scenario "$f"); done
+for f in ${SCENARIOS:-data/scenarios/*-mirror.json}; do SC+=(--scenario "$f"); done
 run() {  # name a b [extra...]
   local name=$1 a=$2 b=$3; shift 3
   echo "== $name: $a vs $b, $N games, ${B} ms" >&2

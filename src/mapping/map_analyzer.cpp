@@ -384,7 +384,9 @@ MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
       if (s >= params.min_region_cells) continue;
       int best = -1, best_len = 0;
       for (auto it = shared.lower_bound({a, -1}); it != shared.end() && it->first.first == a; ++it)
-        if (it->second > best_len && !into.count(it->first.second) && !(has_base(a) && has_base(it->first.second))) {
+        // An area too small to be a region joins its longest-bordering neighbour even when both
+        // hold bases (two bases then share a region, as in open map centres).
+        if (it->second > best_len && !into.count(it->first.second)) {
           best_len = it->second;
           best = it->first.second;
         }
