@@ -87,7 +87,8 @@ int run_arena(const ArenaOptions& o) {
                                   {"a_side", g.a_side},  {"winner", g.winner == 0 ? "A" : g.winner == 1 ? "B" : "draw"},
                                   {"frames", g.frames},  {"by_limit", g.by_limit},   {"balance_a", g.balance_a},
                                   {"decisions", g.decisions}, {"a_iterations", g.a_iterations}, {"b_iterations", g.b_iterations},
-                                  {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us}};
+                                  {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us},
+                                  {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us}};
       f << j.dump() << "\n";
     }
   }

@@ -72,7 +72,8 @@ class Game {
           apply(side, plan);
           const bool is_a = (side == a_side);
           (is_a ? rec.a_iterations : rec.b_iterations) += plan.stats.iterations;
-          auto& mx = is_a ? rec.a_max_us : rec.b_max_us;
+          // The first call builds the planner's model and arenas: kept apart from the steady state.
+          auto& mx = rec.decisions == 0 ? (is_a ? rec.a_first_us : rec.b_first_us) : (is_a ? rec.a_max_us : rec.b_max_us);
           mx = std::max(mx, plan.stats.elapsed_us);
         }
         ++rec.decisions;

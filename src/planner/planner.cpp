@@ -62,7 +62,7 @@ struct Planner::Impl {
     config.validate();
     if (graph.size() == 0) throw InvalidArgument("Planner: the region graph has no regions");
     executor = sched::make_executor(config.threads, config.backend);
-    ensure_model({});
+    // The forward model and strategy are built on the first snapshot, for its upgrades.
   }
   ~Impl() { stop_worker(); }
 

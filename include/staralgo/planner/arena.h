@@ -45,7 +45,8 @@ struct GameRecord {
   bool by_limit = false;            ///< decided at the frame limit
   int decisions = 0;                ///< planner calls per side
   std::uint64_t a_iterations = 0, b_iterations = 0;
-  std::int64_t a_max_us = 0, b_max_us = 0;  ///< slowest planner call of each side
+  std::int64_t a_max_us = 0, b_max_us = 0;      ///< slowest planner call of each side after the first
+  std::int64_t a_first_us = 0, b_first_us = 0;  ///< the first call (builds the model and arenas)
 };
 
 struct MatchResult {
