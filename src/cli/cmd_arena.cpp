@@ -21,7 +21,7 @@ namespace {
 
 struct ArenaOptions {
   std::vector<std::string> scenarios;
-  std::string map, a = "mctscd", b = "attack-nearest", world_combat, log;
+  std::string map, a = "mctscd", b = "attack-nearest", world_combat, log, trace;
   int games = 10, threads = 0, jobs = 1, interval = 24;
   double budget_ms = 5, combat_noise = 0, travel_noise = 0;
   std::uint64_t iterations = 0;
@@ -65,6 +65,7 @@ int run_arena(const ArenaOptions& o) {
   cfg.travel_noise = o.travel_noise;
   cfg.seed = static_cast<std::uint64_t>(o.seed);
   if (!o.world_combat.empty()) cfg.world.combat = parse_combat(o.world_combat);
+  cfg.trace = !o.trace.empty();
 
   const std::int64_t t0 = now_ns();
   mp.progress = [&](const planner::MatchResult& r, int total) {
@@ -90,6 +91,14 @@ int run_arena(const ArenaOptions& o) {
                                   {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us},
                                   {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us}};
       f << j.dump() << "\n";
+    }
+  }
+  if (!o.trace.empty()) {
+    std::ofstream f(o.trace);
+    if (!f) throw Error(fmt::format("{}: cannot write the trace", o.trace));
+    for (std::size_t i = 0; i < r.records.size(); ++i) {
+      f << "# game " << i << " (" << r.records[i].scenario << ", A on side " << r.records[i].a_side << ")\n";
+      for (const auto& line : r.records[i].trace) f << line << "\n";
     }
   }
   std::int64_t a_max = 0, b_max = 0;
@@ -149,6 +158,7 @@ Command register_arena(CLI::App& app) {
   sub->add_option("--combat-noise", o->combat_noise, "Fight outcome noise x: pools scaled by 1+U(-x,x) per call");
   sub->add_option("--travel-noise", o->travel_noise, "Travel time noise x: durations scaled by 1+U(-x,x)");
   sub->add_option("--log", o->log, "Write one JSON line per game here");
+  sub->add_option("--trace", o->trace, "Write every decision of every game here (text)");
   sub->add_flag("--quiet", o->quiet, "No progress line");
   sub->add_flag("--json", o->json, "Print JSON");
   return {sub, [o] { return run_arena(*o); }};

@@ -21,12 +21,32 @@ std::uint64_t JointAction::hash() const noexcept {
 void collect_choices(const ForwardModel& m, const GameState& s, Player p, ChoiceSet& out) noexcept {
   out.player = p;
   out.n = 0;
+  out.n_followers = 0;
+  const bool together = m.params().move_together;
   for (int i = 0; i < s.size(); ++i) {
     const Group& g = s.group(i);
     if (g.player != p || g.is_building() || g.end > s.frame()) continue;
-    GroupChoice& c = out.choice[out.n++];
+    GroupChoice& c = out.choice[out.n];
     c.group = static_cast<std::int16_t>(i);
     c.n = static_cast<std::uint8_t>(m.legal_actions(s, i, c.actions));
+    if (together) {
+      // A leader in the same region with the same flight class and the same legal actions?
+      int leader = -1;
+      for (int k = 0; k < out.n && leader < 0; ++k) {
+        const GroupChoice& l = out.choice[k];
+        const Group& lg = s.group(l.group);
+        if (lg.region != g.region || lg.is_flyer() != g.is_flyer() || l.n != c.n) continue;
+        bool same = true;
+        for (int a = 0; a < c.n && same; ++a) same = l.actions[a] == c.actions[a];
+        if (same) leader = k;
+      }
+      if (leader >= 0) {
+        out.follower[out.n_followers] = c.group;
+        out.follows[out.n_followers++] = static_cast<std::uint8_t>(leader);
+        continue;
+      }
+    }
+    ++out.n;
   }
 }
 
@@ -45,8 +65,13 @@ void sample_uniform(const ChoiceSet& c, Rng& rng, JointAction& out) noexcept {
 
 void apply_joint(const ForwardModel& m, GameState& s, const ChoiceSet& c, const JointAction& j) noexcept {
   GroupAction acts[kMaxGroups];
-  for (int i = 0; i < c.n; ++i) acts[i] = {c.choice[i].group, c.choice[i].actions[j.pick[i]]};
-  m.apply(s, c.player, {acts, static_cast<std::size_t>(c.n)});
+  int n = 0;
+  for (int i = 0; i < c.n; ++i) acts[n++] = {c.choice[i].group, c.choice[i].actions[j.pick[i]]};
+  for (int f = 0; f < c.n_followers; ++f) {
+    const GroupChoice& leader = c.choice[c.follows[f]];
+    acts[n++] = {c.follower[f], leader.actions[j.pick[c.follows[f]]]};
+  }
+  m.apply(s, c.player, {acts, static_cast<std::size_t>(n)});
 }
 
 }  // namespace staralgo::model

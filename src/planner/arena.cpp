@@ -69,6 +69,7 @@ class Game {
         perturb_fights();
         for (int side = 0; side < 2; ++side) {
           const Plan plan = side_planner[side]->plan(snapshot(side), budget());
+          if (cfg_.trace) rec.trace.push_back(describe(side, side == a_side ? "A" : "B", plan));
           apply(side, plan);
           const bool is_a = (side == a_side);
           (is_a ? rec.a_iterations : rec.b_iterations) += plan.stats.iterations;
@@ -203,6 +204,18 @@ class Game {
           g.end = now + std::max<Frame>(1, static_cast<Frame>(std::lround((g.end - now) * f)));
         }
       }
+  }
+
+  std::string describe(int side, const char* who, const Plan& plan) const {
+    std::string line = fmt::format("frame {} side {} ({}) value {:+.3f}:", w_.frame(), side, who, plan.value);
+    for (const Group& g : w_.groups())
+      if (g.player == player_of(side) && !g.is_building())
+        line += fmt::format(" [{} x{} @{} {}{}]", cat_.type(g.type).name, g.count, g.region, model::to_string(g.order),
+                            g.target != g.region ? fmt::format("->{}", g.target) : std::string());
+    line += " orders:";
+    for (const SquadOrder& o : plan.orders)
+      line += fmt::format(" {}:{}{}", o.squad, model::to_string(o.order), o.target_region != o.region ? fmt::format("->{}", o.target_region) : std::string());
+    return line;
   }
 
   void perturb_fights() {

@@ -163,11 +163,7 @@ std::vector<SquadOrder> orders_from(const RootState& root, const model::ForwardM
   // Apply kMax's decision to a copy to learn each group's end frame (arrival, attack length).
   model::GameState after = s;
   if (moves && move && moves->player == Player::kMax) {
-    model::GroupAction ga[model::kMaxGroups];
-    for (int i = 0; i < moves->n; ++i) {
-      ga[i] = {moves->choice[i].group, model::picked(*moves, *move, i)};
-    }
-    model.apply(after, Player::kMax, {ga, static_cast<std::size_t>(moves->n)});
+    model::apply_joint(model, after, *moves, *move);  // leaders and their followers
   } else {
     model::GroupAction ga[model::kMaxGroups];
     int n = 0;

@@ -20,11 +20,15 @@ struct GroupChoice {
   Action actions[kMaxActionsPerGroup];
 };
 
-/// Everything one player may decide now.
+/// Everything one player may decide now. With ModelParams::move_together, groups that share a
+/// leader's region and legal actions are followers: they take the leader's pick.
 struct ChoiceSet {
   Player player = Player::kNone;
   int n = 0;
   GroupChoice choice[kMaxGroups];
+  int n_followers = 0;
+  std::int16_t follower[kMaxGroups];       ///< group index of each follower
+  std::uint8_t follows[kMaxGroups];        ///< the choice (leader) it follows
 
   /// Number of joint actions, saturating at UINT64_MAX (the original's size_t overflowed).
   std::uint64_t joint_count() const noexcept;

@@ -41,6 +41,11 @@ struct ModelParams {
   Frame disengage_frames = 48;      ///< a leaving group is exposed this long (2 s)
   Frame max_attack_frames = 720;    ///< an Attack is reconsidered at least every 30 s
   bool allow_retreat = true;        ///< offer Retreat in contact (false: the original's forced Attack)
+  /// Ready groups of one player in one region whose legal actions are identical decide as one:
+  /// the first is the leader, the others follow its pick. Keeps armies together (a squad of
+  /// marines and medics moves as one) and shrinks the joint action space. false: the
+  /// original's one decision per group.
+  bool move_together = true;
   CombatModelKind combat = CombatModelKind::kDecreased;
   CombatParams combat_params;
   DamageOptions damage;

@@ -32,6 +32,7 @@ struct ArenaConfig {
   double travel_noise = 0;          ///< each move's duration is scaled by 1 + U(-x, x)
   double draw_margin = 0.05;        ///< |destroy-score balance| below this at the limit is a draw
   std::uint64_t seed = 1;
+  bool trace = false;               ///< record every decision in GameRecord::trace
   void validate() const;            ///< throws InvalidArgument naming the bad field
 };
 
@@ -47,6 +48,9 @@ struct GameRecord {
   std::uint64_t a_iterations = 0, b_iterations = 0;
   std::int64_t a_max_us = 0, b_max_us = 0;      ///< slowest planner call of each side after the first
   std::int64_t a_first_us = 0, b_first_us = 0;  ///< the first call (builds the model and arenas)
+  /// With ArenaConfig::trace: one line per decision and side — frame, side, the world's groups
+  /// (type x count @ region, order) and the orders applied.
+  std::vector<std::string> trace;
 };
 
 struct MatchResult {
