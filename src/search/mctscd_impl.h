@@ -231,6 +231,10 @@ struct Mctscd<G>::Impl {
   bool playout(int w, Worker& ws, double& value) noexcept {
     State& s = ws.state;
     for (int steps = 1; steps < 100000; ++steps) {
+      // Every other loop step, whichever branch it takes (a check placed after apply() alone is
+      // skipped for a whole playout when decisions fall on odd steps). A step costs 1-10 us, a
+      // clock read 20 ns.
+      if ((steps & 1) == 0 && should_abort(w)) return false;
       if (game.terminal(s) || game.frame(s) >= limit_frame) break;
       const Player p = game.to_move(s);
       if (p == Player::kNone) {
@@ -241,7 +245,6 @@ struct Mctscd<G>::Impl {
       if (params.informed_playouts) game.sample_policy(s, ws.moves, ws.rng, ws.move);
       else game.sample_uniform(ws.moves, ws.rng, ws.move);
       game.apply(s, ws.moves, ws.move);
-      if ((steps & 7) == 0 && should_abort(w)) return false;
     }
     const Frame elapsed = game.frame(s) - root_frame;
     value = game.value(s) * (elapsed > 0 ? std::pow(params.discount_per_10_frames, elapsed / 10.0) : 1.0);
@@ -289,7 +292,7 @@ struct Mctscd<G>::Impl {
     if (budget.iterations && !tree_mode)
       share = budget.iterations / n_workers + (static_cast<std::uint64_t>(w) < budget.iterations % n_workers ? 1 : 0);
     // Worker 0 reads the clock every k iterations, k adapted so that a read comes every ~20 us
-    // (playouts read it every 8 steps too); the others watch the stop flag.
+    // (playouts read it every other step too); the others watch the stop flag.
     std::uint64_t k = 1, since = 0;
     std::int64_t last = now_ns();
     while (!stop.load(std::memory_order_relaxed)) {
@@ -351,12 +354,19 @@ struct Mctscd<G>::Impl {
     return best;
   }
 
-  std::uint64_t subtree_size(std::uint32_t root) noexcept {
+  std::uint64_t total_nodes() const noexcept {
+    std::uint64_t n = 0;
+    for (const auto& p : pools) n += p->count();
+    return n;
+  }
+
+  // Nodes in the subtree of `root`, counting at most `limit`.
+  std::uint64_t subtree_size(std::uint32_t root, std::uint64_t limit) noexcept {
     std::uint64_t count = 0;
     std::uint32_t stack[1024];
     int sp = 0;
     stack[sp++] = root;
-    while (sp > 0) {
+    while (sp > 0 && count < limit) {
       const std::uint32_t h = stack[--sp];
       ++count;
       for (std::uint32_t c = node(h).first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
@@ -452,8 +462,13 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
       game.store_state(w0.state, bytes + d.move_size);
       d.bytes = bytes;
       d.state_size = static_cast<std::uint32_t>(ss);
+      // Reused nodes: the whole pool when the old root itself matched (the usual case between
+      // frames and async slices); else the matched subtree, counted up to a bound so that a
+      // huge tree cannot eat the budget (the count is then a lower bound).
+      const bool same_root = im.roots[t] == new_roots[t];
       im.roots[t] = new_roots[t];
-      result.stats.reused_nodes += im.subtree_size(new_roots[t]) - 1;
+      result.stats.reused_nodes += same_root ? (tree_mode ? im.total_nodes() : im.pools[t]->count()) - 1
+                                             : im.subtree_size(new_roots[t], 4096) - 1;
     }
   }
   if (!reuse) {
