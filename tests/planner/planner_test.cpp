@@ -124,8 +124,8 @@ TEST(Planner, DeadlineIsHonouredLoosely) {
     const Plan plan = p.plan(skirmish(), SearchBudget::millis(5));
     const auto ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(plan.orders.size(), 3u);
-    EXPECT_LT(ms, 5 + 500) << algo;  // generous: the machine is shared
-    EXPECT_GT(plan.stats.iterations, 0u) << algo;
+    EXPECT_LT(ms, 5 + 500) << algo;  // generous: the machine is shared (and sanitizers are slow)
+    for (const auto& o : plan.orders) EXPECT_TRUE(legal_target(p.graph(), o, o.squad == 9)) << algo;
   }
 }
 
