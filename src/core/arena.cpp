@@ -22,11 +22,13 @@ Arena::Arena(std::size_t block_bytes, std::size_t cap_bytes)
 }
 
 Arena::~Arena() {
-  Block* b = head_;
-  while (b) {
-    Block* n = b->next;
-    free_block(b);
-    b = n;
+  for (Block* list : {head_, spare_}) {
+    Block* b = list;
+    while (b) {
+      Block* n = b->next;
+      free_block(b);
+      b = n;
+    }
   }
 #if defined(STARALGO_WITH_MIMALLOC)
   if (heap_) mi_heap_delete(static_cast<mi_heap_t*>(heap_));
@@ -63,7 +65,14 @@ void* Arena::allocate_slow(std::size_t bytes, std::size_t align) noexcept {
   const std::size_t need = bytes + align;
   const std::size_t standard = block_bytes_ - sizeof(Block);
   const std::size_t payload = need > standard ? need : standard;
-  Block* b = new_block(payload);
+  Block* b = nullptr;
+  if (payload == standard && spare_) {
+    b = spare_;  // a block kept by reset(): no allocation, no fresh pages
+    spare_ = b->next;
+    --spares_;
+  } else {
+    b = new_block(payload);
+  }
   if (!b) return nullptr;
   b->next = head_;
   head_ = b;
@@ -74,10 +83,17 @@ void* Arena::allocate_slow(std::size_t bytes, std::size_t align) noexcept {
 }
 
 void Arena::reset() noexcept {
+  const std::size_t standard = block_bytes_ - sizeof(Block);
   Block* b = head_;
   while (b && b != first_) {
     Block* n = b->next;
-    free_block(b);
+    if (b->bytes == standard) {
+      b->next = spare_;
+      spare_ = b;
+      ++spares_;
+    } else {
+      free_block(b);  // oversized blocks are not worth keeping
+    }
     b = n;
   }
   head_ = first_;
@@ -89,6 +105,16 @@ void Arena::reset() noexcept {
   } else {
     cur_ = end_ = nullptr;
   }
+}
+
+void Arena::release() noexcept {
+  reset();
+  while (spare_) {
+    Block* n = spare_->next;
+    free_block(spare_);
+    spare_ = n;
+  }
+  spares_ = 0;
 }
 
 }  // namespace staralgo

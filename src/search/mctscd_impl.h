@@ -429,7 +429,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   // Trees: reuse the subtree matching the new root when the layout is unchanged, else start fresh.
   const std::size_t cap_per_worker = std::max<std::size_t>(params_.memory_cap_bytes / n, std::size_t{1} << 20);
   std::size_t used = 0;
-  for (auto& p : im.pools) used += p->bytes_reserved();
+  for (auto& p : im.pools) used += p->bytes_used();  // spare blocks kept by resets do not count
   const int trees = tree_mode ? 1 : n;
   const bool can_reuse = params_.reuse_tree && im.tree_workers == n && im.trees_mode == params_.parallel &&
                          used < params_.memory_cap_bytes / 2;

@@ -33,13 +33,23 @@ TEST(Arena, CapIsNeverExceeded) {
   EXPECT_EQ(arena.allocate(4096), nullptr);  // a small request may still fit the last block
 }
 
-TEST(Arena, ResetKeepsFirstBlockAndReusesIt) {
+TEST(Arena, ResetKeepsBlocksForReuseAndReleaseFreesThem) {
   Arena arena(4096);
   void* first = arena.allocate(64);
   for (int i = 0; i < 200; ++i) arena.allocate(256);
+  const std::size_t blocks = arena.block_count(), reserved = arena.bytes_reserved();
+  ASSERT_GE(blocks, 2u);
   arena.reset();
-  EXPECT_EQ(arena.block_count(), 1u);
   EXPECT_EQ(arena.bytes_used(), 0u);
+  EXPECT_EQ(arena.block_count(), blocks);  // kept: the next tree needs no allocation
+  EXPECT_EQ(arena.spare_blocks(), blocks - 1);
+  EXPECT_EQ(arena.allocate(64), first);
+  for (int i = 0; i < 200; ++i) arena.allocate(256);
+  EXPECT_EQ(arena.block_count(), blocks);  // refilled from the spares, nothing new
+  EXPECT_EQ(arena.bytes_reserved(), reserved);
+  arena.release();
+  EXPECT_EQ(arena.block_count(), 1u);
+  EXPECT_EQ(arena.spare_blocks(), 0u);
   EXPECT_EQ(arena.allocate(64), first);
 }
 

@@ -42,15 +42,20 @@ class Arena {
     return p ? new (p) T(static_cast<Args&&>(args)...) : nullptr;
   }
 
-  /// Drops everything allocated; keeps the first block for reuse. O(number of blocks).
+  /// Drops everything allocated but keeps the blocks (standard-size ones) for reuse, so a search
+  /// that restarts its tree neither frees nor page-faults fresh memory inside a frame budget.
+  /// O(number of blocks).
   void reset() noexcept;
+  /// Drops everything and returns every block but the first to the allocator.
+  void release() noexcept;
 
   /// Sets the byte cap (0 = none). Takes effect for later block requests.
   void set_cap(std::size_t cap_bytes) noexcept { cap_ = cap_bytes; }
 
   std::size_t bytes_used() const noexcept { return used_; }       ///< bytes handed out
   std::size_t bytes_reserved() const noexcept { return reserved_; } ///< bytes in blocks
-  std::size_t block_count() const noexcept { return blocks_; }
+  std::size_t block_count() const noexcept { return blocks_; }   ///< blocks held (in use or spare)
+  std::size_t spare_blocks() const noexcept { return spares_; }  ///< kept by reset(), unused
   std::size_t cap() const noexcept { return cap_; }
 
  private:
@@ -62,7 +67,9 @@ class Arena {
   std::byte* cur_ = nullptr;
   std::byte* end_ = nullptr;
   Block* head_ = nullptr;   // newest block first
-  Block* first_ = nullptr;  // oldest block, kept by reset()
+  Block* first_ = nullptr;  // oldest block, kept by reset() and release()
+  Block* spare_ = nullptr;  // standard-size blocks kept by reset(), reused before new ones
+  std::size_t spares_ = 0;
   std::size_t block_bytes_;
   std::size_t cap_;
   std::size_t used_ = 0;
