@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the tables of docs/results.md: arena matches over every bundled scenario.
-# Usage: scripts/results.sh BUDGET_MS GAMES [OUT_DIR]   (needs a release build)
+# Usage: scripts/results.sh BUDGET_MS GAMES [OUT_DIR] [pairings|threads]   (needs a release build)
+# BIN=path overrides the binary, JOBS the games played at once, SCENARIOS the scenario files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-5}; N=${2:-100}; OUT=${3:-build/results}
@@ -11,7 +12,7 @@ for f in ${SCENARIOS:-data/scenarios/*-mirror.json}; do SC+=(--scenario "$f"); d
 run() {  # name a b [extra...]
   local name=$1 a=$2 b=$3; shift 3
   echo "== $name: $a vs $b, $N games, ${B} ms" >&2
-  "$BIN" arena "${SC[@]}" --a "$a" --b "$b" --games "$N" --budget-ms "$B" --jobs 2 --combat-noise 0.1 --travel-noise 0.1 \
+  "$BIN" arena "${SC[@]}" --a "$a" --b "$b" --games "$N" --budget-ms "$B" --jobs "${JOBS:-2}" --combat-noise 0.1 --travel-noise 0.1 \
     --log "$OUT/$name-${B}ms.jsonl" --json "$@" | tee "$OUT/$name-${B}ms.json"
 }
 case "${4:-pairings}" in
@@ -23,7 +24,8 @@ case "${4:-pairings}" in
     run negamax-simret negamax simulate-retreat
     run negamax-random negamax random
     ;;
-  threads)
+  threads)  # run with JOBS=1: a 2-thread planner needs both cores
     run mctscd2-mctscd1 mctscd:threads=2 mctscd:threads=1
+    run mctscd2-mctscd1-double mctscd:threads=2 mctscd:threads=1 --budget-ms-b $((2 * B))
     ;;
 esac

@@ -1,7 +1,7 @@
 # One target per layer, lowest first. Each links only the layers below it.
 
 # ---- core ------------------------------------------------------------------------------------
-add_library(staralgo_core STATIC core/arena.cpp)
+add_library(staralgo_core STATIC core/arena.cpp core/file_io.cpp)
 add_library(staralgo::core ALIAS staralgo_core)
 target_include_directories(staralgo_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(staralgo_core PRIVATE staralgo_warnings PUBLIC Threads::Threads)

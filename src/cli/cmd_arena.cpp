@@ -23,7 +23,7 @@ struct ArenaOptions {
   std::vector<std::string> scenarios;
   std::string map, a = "mctscd", b = "attack-nearest", world_combat, log, trace;
   int games = 10, threads = 0, jobs = 1, interval = 24;
-  double budget_ms = 5, combat_noise = 0, travel_noise = 0;
+  double budget_ms = 5, budget_b_ms = -1, combat_noise = 0, travel_noise = 0;
   std::uint64_t iterations = 0;
   long long seed = 1;
   bool json = false, quiet = false;
@@ -59,6 +59,7 @@ int run_arena(const ArenaOptions& o) {
   if (o.threads > 0) a.threads = b.threads = o.threads;
   planner::ArenaConfig cfg;
   cfg.budget_ms = o.budget_ms;
+  cfg.budget_b_ms = o.budget_b_ms;
   cfg.iterations = o.iterations;
   cfg.decision_interval = o.interval;
   cfg.combat_noise = o.combat_noise;
@@ -113,6 +114,7 @@ int run_arena(const ArenaOptions& o) {
     j["b"] = o.b;
     j["scenarios"] = o.scenarios;
     j["budget_ms"] = o.budget_ms;
+    j["budget_b_ms"] = o.budget_b_ms < 0 ? o.budget_ms : o.budget_b_ms;
     j["games"] = r.games;
     j["a_wins"] = r.a_wins;
     j["b_wins"] = r.b_wins;
@@ -149,6 +151,7 @@ Command register_arena(CLI::App& app) {
   sub->add_option("--b", o->b, "Player B: algo[:key=value,...]");
   sub->add_option("--games", o->games, "Games (sides alternate; pairs share a seed)")->check(CLI::Range(1, 100000));
   sub->add_option("--budget-ms", o->budget_ms, "Budget per planner call in ms (0: iteration caps only)");
+  sub->add_option("--budget-ms-b", o->budget_b_ms, "Player B's budget when it differs from A's");
   sub->add_option("--iterations", o->iterations, "Iteration/node cap per call");
   sub->add_option("--threads", o->threads, "Search workers of both planners");
   sub->add_option("--seed", o->seed, "Base seed");

@@ -1,4 +1,5 @@
 #include "staralgo/mapping/walk_grid.h"
+#include "staralgo/core/file_io.h"
 
 #include <fmt/format.h>
 
@@ -13,13 +14,6 @@ namespace staralgo::mapping {
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(fmt::format("{}: cannot open file", path));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string_view> lines_of(const std::string& text) {
   std::vector<std::string_view> out;
@@ -126,7 +120,7 @@ WalkGrid parse_octile_map(const std::string& text, const std::string& source) {
   return g;
 }
 
-WalkGrid read_octile_map(const std::string& path) { return parse_octile_map(read_text(path), path); }
+WalkGrid read_octile_map(const std::string& path) { return parse_octile_map(read_text_file(path), path); }
 
 void parse_starts(WalkGrid& grid, const std::string& text, const std::string& source) {
   const auto lines = lines_of(text);
@@ -177,9 +171,9 @@ void parse_heights(WalkGrid& grid, const std::string& text, const std::string& s
 void read_sidecars(WalkGrid& grid, const std::string& map_path) {
   const std::string stem = stem_of(map_path);
   namespace fs = std::filesystem;
-  if (fs::exists(stem + ".starts.txt")) parse_starts(grid, read_text(stem + ".starts.txt"), stem + ".starts.txt");
-  if (fs::exists(stem + ".neutrals.txt")) parse_neutrals(grid, read_text(stem + ".neutrals.txt"), stem + ".neutrals.txt");
-  if (fs::exists(stem + ".height.txt")) parse_heights(grid, read_text(stem + ".height.txt"), stem + ".height.txt");
+  if (fs::exists(stem + ".starts.txt")) parse_starts(grid, read_text_file(stem + ".starts.txt"), stem + ".starts.txt");
+  if (fs::exists(stem + ".neutrals.txt")) parse_neutrals(grid, read_text_file(stem + ".neutrals.txt"), stem + ".neutrals.txt");
+  if (fs::exists(stem + ".height.txt")) parse_heights(grid, read_text_file(stem + ".height.txt"), stem + ".height.txt");
 }
 
 WalkGrid load_map(const std::string& path) {

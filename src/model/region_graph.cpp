@@ -1,4 +1,5 @@
 #include "staralgo/model/region_graph.h"
+#include "staralgo/core/file_io.h"
 
 #include <fmt/format.h>
 
@@ -320,12 +321,6 @@ void RegionGraph::save(const std::string& path) const {
   out << to_json() << '\n';
 }
 
-RegionGraph RegionGraph::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(fmt::format("{}: cannot open file", path));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return from_json(ss.str(), path);
-}
+RegionGraph RegionGraph::load(const std::string& path) { return from_json(read_text_file(path), path); }
 
 }  // namespace staralgo::model

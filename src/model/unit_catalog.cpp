@@ -1,4 +1,5 @@
 #include "staralgo/model/unit_catalog.h"
+#include "staralgo/core/file_io.h"
 
 #include <fmt/format.h>
 
@@ -93,13 +94,6 @@ Weapon read_weapon(const detail::CsvTable& t, std::size_t row, const std::string
   return w;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(fmt::format("{}: cannot open file", path));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace
 
@@ -205,7 +199,7 @@ UnitCatalog UnitCatalog::from_csv(std::string_view units_csv, std::string_view w
 }
 
 UnitCatalog UnitCatalog::load(const std::string& folder) {
-  return from_csv(read_file(folder + "/bw_units.csv"), read_file(folder + "/bw_weapons.csv"), folder);
+  return from_csv(read_text_file(folder + "/bw_units.csv"), read_text_file(folder + "/bw_weapons.csv"), folder);
 }
 
 const UnitCatalog& UnitCatalog::standard() {

@@ -23,6 +23,8 @@ void ArenaConfig::validate() const {
   if (decision_interval < 1 || decision_interval > 24 * 60) bad("decision_interval", decision_interval, "must be in 1..1440 frames");
   if (!(budget_ms >= 0 && budget_ms <= 60000)) bad("budget_ms", budget_ms, "must be in [0, 60000]");
   if (budget_ms == 0 && iterations == 0) bad("budget_ms", budget_ms, "0 needs an iteration cap");
+  if (!(budget_b_ms < 0 || budget_b_ms <= 60000)) bad("budget_b_ms", budget_b_ms, "must be < 0 (same as A) or in [0, 60000]");
+  if (budget_b_ms == 0 && iterations == 0) bad("budget_b_ms", budget_b_ms, "0 needs an iteration cap");
   if (!(combat_noise >= 0 && combat_noise < 1)) bad("combat_noise", combat_noise, "must be in [0, 1)");
   if (!(travel_noise >= 0 && travel_noise < 1)) bad("travel_noise", travel_noise, "must be in [0, 1)");
   if (!(draw_margin >= 0 && draw_margin < 1)) bad("draw_margin", draw_margin, "must be in [0, 1)");
@@ -68,7 +70,7 @@ class Game {
       if (now >= next_decision) {
         perturb_fights();
         for (int side = 0; side < 2; ++side) {
-          const Plan plan = side_planner[side]->plan(snapshot(side), budget());
+          const Plan plan = side_planner[side]->plan(snapshot(side), budget(side != a_side));
           if (cfg_.trace) rec.trace.push_back(describe(side, side == a_side ? "A" : "B", plan));
           apply(side, plan);
           const bool is_a = (side == a_side);
@@ -110,8 +112,9 @@ class Game {
     if (!w_.add(g)) throw CapacityError(fmt::format("arena: scenario '{}' needs more than {} groups", sc_.name, model::kMaxGroups));
   }
 
-  SearchBudget budget() const {
-    SearchBudget b = cfg_.budget_ms > 0 ? SearchBudget::millis(cfg_.budget_ms) : SearchBudget{};
+  SearchBudget budget(bool player_b) const {
+    const double ms = player_b && cfg_.budget_b_ms >= 0 ? cfg_.budget_b_ms : cfg_.budget_ms;
+    SearchBudget b = ms > 0 ? SearchBudget::millis(ms) : SearchBudget{};
     b.iterations = cfg_.iterations;
     return b;
   }

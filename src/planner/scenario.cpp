@@ -10,20 +10,13 @@
 #include <sstream>
 
 #include "staralgo/core/error.h"
+#include "staralgo/core/file_io.h"
 
 namespace staralgo::planner {
 
 namespace {
 
 using nlohmann::json;
-
-std::string read_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ParseError(fmt::format("{}: cannot open scenario file", path));
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 json parse_json(const std::string& text, const std::string& source) {
   try {
@@ -197,7 +190,7 @@ Snapshot Scenario::snapshot(int side) const {
 }
 
 std::string scenario_map(const std::string& path) {
-  const json j = parse_json(read_text(path), path);
+  const json j = parse_json(read_text_file(path), path);
   if (!j.is_object() || !j.contains("map")) return {};
   if (!j["map"].is_string()) throw ParseError(fmt::format("{}: map: must be a string", path));
   const std::filesystem::path m = j["map"].get<std::string>();
@@ -205,7 +198,7 @@ std::string scenario_map(const std::string& path) {
 }
 
 Scenario load_scenario(const std::string& path, const model::RegionGraph& graph) {
-  return parse_scenario(read_text(path), graph, path, std::filesystem::path(path).parent_path().string());
+  return parse_scenario(read_text_file(path), graph, path, std::filesystem::path(path).parent_path().string());
 }
 
 Scenario parse_scenario(const std::string& text, const model::RegionGraph& graph, const std::string& source,

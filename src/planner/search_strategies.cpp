@@ -14,16 +14,21 @@ namespace staralgo::planner {
 
 namespace {
 
+// Both engines' results carry the same fields; the decision takes them over.
+template <class Result>
+void take(Result&& r, Decision& out) noexcept {
+  out.moves = r.root_moves;
+  out.move = r.move;
+  out.has_move = r.has_move;
+  out.value = r.value;
+  out.stats = std::move(r.stats);
+}
+
 class MctscdStrategy final : public Strategy {
  public:
   MctscdStrategy(const model::RtsGame& game, search::MctscdParams p) : engine_(game, p) {}
   void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
-    auto r = engine_.search(root, budget, executor);
-    out.moves = r.root_moves;
-    out.move = r.move;
-    out.has_move = r.has_move;
-    out.value = r.value;
-    out.stats = std::move(r.stats);
+    take(engine_.search(root, budget, executor), out);
   }
   bool anytime() const noexcept override { return true; }
 
@@ -35,12 +40,7 @@ class NegamaxStrategy final : public Strategy {
  public:
   NegamaxStrategy(const model::RtsGame& game, search::NegamaxParams p) : engine_(game, p), anytime_(p.iterative_deepening) {}
   void decide(const model::GameState& root, const SearchBudget& budget, Executor&, Decision& out) noexcept override {
-    auto r = engine_.search(root, budget);
-    out.moves = r.root_moves;
-    out.move = r.move;
-    out.has_move = r.has_move;
-    out.value = r.value;
-    out.stats = std::move(r.stats);
+    take(engine_.search(root, budget), out);
   }
   bool anytime() const noexcept override { return anytime_; }
 

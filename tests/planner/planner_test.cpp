@@ -10,17 +10,13 @@
 
 #include "model/test_graphs.h"
 #include "staralgo/core/error.h"
+#include "planner/planner_test_util.h"
 #include "staralgo/planner/planner.h"
 
 namespace staralgo::planner {
 namespace {
 
-template <class F>
-PlannerConfig make_config(F&& set) {
-  PlannerConfig c;
-  set(c);
-  return c;
-}
+using test_util::make_config;
 
 UnitObservation unit(const char* type, int count, RegionId r) {
   UnitObservation u;

@@ -7,6 +7,7 @@
 #include "model/test_graphs.h"
 #include "staralgo/core/error.h"
 #include "staralgo/mapping/map_analyzer.h"
+#include "planner/planner_test_util.h"
 #include "staralgo/planner/planner.h"
 #include "staralgo/planner/scenario.h"
 #include "test_data.h"
@@ -14,12 +15,7 @@
 namespace staralgo::planner {
 namespace {
 
-template <class F>
-PlannerConfig make_config(F&& set) {
-  PlannerConfig c;
-  set(c);
-  return c;
-}
+using test_util::make_config;
 
 TEST(Scenario, BundledScenariosLoadAndPlan) {
   int files = 0;

@@ -26,6 +26,7 @@ namespace staralgo::planner {
 struct ArenaConfig {
   Frame decision_interval = 24;     ///< frames between planner calls (24 = 1 s)
   double budget_ms = 5;             ///< wall-clock budget per call (0: none)
+  double budget_b_ms = -1;          ///< player B's budget when different (< 0: budget_ms)
   std::uint64_t iterations = 0;     ///< iteration / node cap per call (0: none); with budget_ms 0: deterministic
   model::ModelParams world;         ///< the world's rules (combat model...)
   double combat_noise = 0;          ///< each fighting group's pool is scaled by 1 + U(-x, x) per decision
