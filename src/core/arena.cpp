@@ -1,6 +1,7 @@
 #include "staralgo/core/arena.h"
 
 #include <cstdlib>
+#include <initializer_list>
 
 #if defined(STARALGO_WITH_MIMALLOC)
 #include <mimalloc.h>
