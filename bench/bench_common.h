@@ -25,6 +25,7 @@ struct Problem {
   model::DestroyScoreEvaluation eval;
   std::unique_ptr<model::RtsGame> game;
   model::GameState root;
+  planner::Snapshot snapshot;  ///< side 0's observation (what a bot would pass)
 
   explicit Problem(const std::string& scenario_file) {
     const std::string path = data_path("scenarios/" + scenario_file);
@@ -32,7 +33,8 @@ struct Problem {
     const planner::Scenario sc = planner::load_scenario(path, graph);
     name = sc.name;
     planner::Planner p(graph);
-    root = p.observe(sc.snapshot(0));
+    snapshot = sc.snapshot(0);
+    root = p.observe(snapshot);
     model = std::make_unique<model::ForwardModel>(model::UnitCatalog::standard(), graph,
                                                   std::array<model::Upgrades, 2>{sc.sides[0].upgrades, sc.sides[1].upgrades});
     game = std::make_unique<model::RtsGame>(*model, eval);

@@ -3,7 +3,6 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_common.h"
-#include "staralgo/model/fight.h"
 
 namespace staralgo::bench {
 namespace {
@@ -45,14 +44,24 @@ void BM_DecisionStep(benchmark::State& st) {
 }
 BENCHMARK(BM_DecisionStep);
 
+// One fight played to the end by the forward model's combat model (its damage table built once,
+// as in a search): 16 Marines, 4 Medics, 4 Tanks and 2 Goliaths against 8 Zealots, 10 Dragoons,
+// a Reaver and 2 Archons in one region.
 void BM_Combat(benchmark::State& st) {
   const auto& cat = model::UnitCatalog::standard();
-  const model::Army a = model::parse_army(cat, "16 Terran_Marine, 4 Terran_Medic, 4 Terran_Siege_Tank_Tank_Mode, 2 Terran_Goliath");
-  const model::Army b = model::parse_army(cat, "8 Protoss_Zealot, 10 Protoss_Dragoon, 1 Protoss_Reaver, 2 Protoss_Archon");
-  model::FightOptions o;
-  o.model = static_cast<model::CombatModelKind>(st.range(0));
-  for (auto _ : st) benchmark::DoNotOptimize(model::simulate_fight(cat, a, b, o));
-  st.SetLabel(model::to_string(o.model));
+  model::ModelParams params;
+  params.combat = static_cast<model::CombatModelKind>(st.range(0));
+  const model::ForwardModel fm(cat, mid_problem().graph, {}, params);
+  model::GameState fight;
+  const std::pair<const char*, int> a[] = {{"Terran_Marine", 16}, {"Terran_Medic", 4}, {"Terran_Siege_Tank_Tank_Mode", 4}, {"Terran_Goliath", 2}};
+  const std::pair<const char*, int> b[] = {{"Protoss_Zealot", 8}, {"Protoss_Dragoon", 10}, {"Protoss_Reaver", 1}, {"Protoss_Archon", 2}};
+  for (const auto& [name, n] : a) fight.add(fm.make_group(Player::kMax, cat.by_name(name).id, n, 0));
+  for (const auto& [name, n] : b) fight.add(fm.make_group(Player::kMin, cat.by_name(name).id, n, 0));
+  for (auto _ : st) {
+    model::GameState s = fight;
+    benchmark::DoNotOptimize(fm.resolve_combat(s, 0, 0));
+  }
+  st.SetLabel(model::to_string(params.combat));
 }
 BENCHMARK(BM_Combat)->Arg(0)->Arg(1)->Arg(2);
 

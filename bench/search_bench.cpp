@@ -113,6 +113,37 @@ void parallel_section(Problem& p) {
              fmt_ratio(ratio_of(overhead)));
 }
 
+// What a bot sees: iterations per 5 ms Planner::plan call, in a loop of calls on one planner
+// (tree reuse, warm arenas and threads), 2 workers vs 1; and the second worker's share.
+void per_call_section(Problem& p) {
+  std::vector<double> ratio, share;
+  for (int round = 0; round < std::max(3, g_rounds / 2); ++round) {
+    double per_call[2] = {0, 0};
+    for (int t = 1; t <= 2; ++t) {
+      planner::PlannerConfig cfg;
+      cfg.threads = t;
+      planner::Planner pl(p.graph, cfg);
+      planner::Snapshot snap = p.snapshot;
+      std::uint64_t it = 0, w0 = 0, w1 = 0;
+      const int warm = 10, calls = 60;
+      for (int i = 0; i < calls; ++i) {
+        snap.frame = p.snapshot.frame + 24 * i;
+        const auto plan = pl.plan(snap, SearchBudget::millis(5));
+        if (i < warm) continue;
+        it += plan.stats.iterations;
+        w0 += plan.stats.worker_iterations.empty() ? 0 : plan.stats.worker_iterations[0];
+        w1 += plan.stats.worker_iterations.size() > 1 ? plan.stats.worker_iterations[1] : 0;
+      }
+      per_call[t - 1] = static_cast<double>(it) / (calls - warm);
+      if (t == 2 && w0 > 0) share.push_back(static_cast<double>(w1) / static_cast<double>(w0));
+    }
+    ratio.push_back(per_call[1] / per_call[0]);
+  }
+  fmt::print("| iterations per 5 ms Planner::plan call, 2 workers ÷ 1, steady loop of 50 calls ({}) | {} |\n", p.name,
+             fmt_ratio(ratio_of(ratio)));
+  fmt::print("| second worker's iterations ÷ first worker's in those calls | {:.3f} |\n", median(share));
+}
+
 struct Dist {
   double p50, p99, p999, max;
 };
@@ -237,6 +268,7 @@ int main(int argc, char** argv) {
     fmt::print("| measure | value |\n|---|---|\n");
     fmt::print("| machine | {} hardware threads; {} rounds of {} ms |\n", std::thread::hardware_concurrency(), g_rounds, g_slice_ms);
     parallel_section(mid);
+    per_call_section(mid);
     deadline_section(mid, 1, false);
     deadline_section(mid, 10, false);
     deadline_section(mid, 1, true);

@@ -67,8 +67,8 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
       else if (v == "mean") c.mctscd.final_choice = search::FinalChoice::kBestMean;
       else throw InvalidArgument(fmt::format("spec key 'final': '{}' is not visits or mean", v));
     } else if (k == "depth") {
-      c.negamax.max_depth = to_int(k, v);
-      c.classic_depth = to_int(k, v);
+      // negamax-classic has its own (small) fixed depth; negamax its deepest iteration.
+      (c.algorithm == "negamax-classic" ? c.classic_depth : c.negamax.max_depth) = to_int(k, v);
     } else if (k == "children") c.negamax.max_children = to_int(k, v);
     else if (k == "tt_bits") c.negamax.tt_bits = to_int(k, v);
     else if (k == "playout_frames") c.negamax.playout_frames = to_int(k, v);

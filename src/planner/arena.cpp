@@ -132,6 +132,7 @@ class Game {
   }
 
   void produce(Frame now) {
+    bool added = false;
     for (int side = 0; side < 2; ++side) {
       bool has_building = false;
       for (const Group& g : w_.groups()) has_building |= g.player == player_of(side) && g.is_building();
@@ -141,12 +142,12 @@ class Game {
         while (next <= now) {
           if (has_building)
             for (const UnitObservation& u : p.units)
-              if (!w_.full()) add(side, u);
+              if (!w_.full()) add(side, u), added = true;
           next += p.every;
         }
       }
     }
-    w_.merge_groups();
+    if (added) w_.merge_groups();
   }
 
   // What `side` observes: every own mobile group as a squad (id = its index), own buildings,

@@ -73,7 +73,7 @@ struct Planner::Impl {
     model = std::make_unique<model::ForwardModel>(catalog, graph, up, config.model);
     upgrades = up;
     game = std::make_unique<model::RtsGame>(*model, eval);
-    strategy = find_strategy(config.algorithm)->make(StrategyContext{*game, config, upgrades});
+    strategy = find_strategy(config.algorithm)->make(StrategyContext{*game, config});
   }
 
   RootState observe(const Snapshot& s) {
@@ -147,9 +147,8 @@ struct Planner::Impl {
           latest = std::move(p);
         }
         cv.notify_all();
-        // Negamax restarts its deepening each slice (its table keeps the work): lengthen slices
-        // so deeper iterations can finish. MCTSCD keeps its tree between slices.
-        if (config.algorithm != "mctscd") slice = std::min(slice * 2, 1000.0);
+        // A search that restarts each call needs ever longer slices to reach deeper.
+        if (strategy->restarts()) slice = std::min(slice * 2, 1000.0);
         if (!strategy->anytime()) {
           std::unique_lock lk(mu);
           cv.wait(lk, [&] { return stop || pending.has_value(); });

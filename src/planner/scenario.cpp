@@ -171,6 +171,12 @@ class Reader {
   std::vector<RegionId> starts_, bases_;
 };
 
+// A scenario's map path: absolute, or relative to the scenario's folder.
+std::string resolve_map(const std::string& map, const std::string& folder) {
+  const std::filesystem::path m = map;
+  return (m.is_absolute() ? m : std::filesystem::path(folder.empty() ? "." : folder) / m).lexically_normal().string();
+}
+
 }  // namespace
 
 Snapshot Scenario::snapshot(int side) const {
@@ -193,8 +199,7 @@ std::string scenario_map(const std::string& path) {
   const json j = parse_json(read_text_file(path), path);
   if (!j.is_object() || !j.contains("map")) return {};
   if (!j["map"].is_string()) throw ParseError(fmt::format("{}: map: must be a string", path));
-  const std::filesystem::path m = j["map"].get<std::string>();
-  return (m.is_absolute() ? m : std::filesystem::path(path).parent_path() / m).lexically_normal().string();
+  return resolve_map(j["map"].get<std::string>(), std::filesystem::path(path).parent_path().string());
 }
 
 Scenario load_scenario(const std::string& path, const model::RegionGraph& graph) {
@@ -209,10 +214,7 @@ Scenario parse_scenario(const std::string& text, const model::RegionGraph& graph
   Scenario s;
   if (j.contains("name")) s.name = r.string(j["name"], "name");
   if (j.contains("description")) s.description = r.string(j["description"], "description");
-  if (j.contains("map")) {
-    const std::filesystem::path m = r.string(j["map"], "map");
-    s.map = (m.is_absolute() ? m : std::filesystem::path(folder.empty() ? "." : folder) / m).lexically_normal().string();
-  }
+  if (j.contains("map")) s.map = resolve_map(r.string(j["map"], "map"), folder);
   if (j.contains("frame")) s.frame = static_cast<Frame>(r.integer(j["frame"], "frame", 0, 24 * 3600 * 4));
   if (j.contains("frame_limit")) s.frame_limit = static_cast<Frame>(r.integer(j["frame_limit"], "frame_limit", 24, 24 * 3600 * 4));
   if (!j.contains("sides")) r.fail("scenario", "missing 'sides'");

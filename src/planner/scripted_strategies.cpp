@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "staralgo/core/rng.h"
-#include "staralgo/model/fight.h"
 #include "strategy.h"
 
 namespace staralgo::planner {
@@ -136,13 +135,7 @@ class AttackNearestStrategy final : public ScriptedStrategy {
 // region holding friendly buildings (a Retreat in contact, moves outside it).
 class SimulateRetreatStrategy final : public ScriptedStrategy {
  public:
-  explicit SimulateRetreatStrategy(const StrategyContext& c) : ScriptedStrategy(c) {
-    const auto& p = m_.params();
-    options_.model = p.combat;
-    options_.combat = p.combat_params;
-    options_.damage = p.damage;
-    options_.upgrades = c.upgrades;
-  }
+  using ScriptedStrategy::ScriptedStrategy;
 
  protected:
   void prepare(const GameState&) noexcept override { verdicts_.clear(); }
@@ -160,25 +153,25 @@ class SimulateRetreatStrategy final : public ScriptedStrategy {
   }
 
  private:
+  // Plays the fight at `goal` — the enemies there against every friendly group there or in
+  // g's region — with the planner's own forward model (its damage table and combat model).
   bool wins(const GameState& s, const Group& g, RegionId goal) noexcept {
     const auto key = std::make_pair(g.region, goal);
     for (const auto& [k, v] : verdicts_)
       if (k == key) return v;
-    model::Army ours, theirs;
+    GameState fight;
+    fight.set_frame(s.frame());
+    bool present[2] = {false, false};
     for (const Group& o : s.groups()) {
       if (o.count == 0) continue;
-      const bool there = o.region == goal || (o.player == Player::kMax && o.region == g.region && !o.is_building());
-      if (!there) continue;
-      (o.player == Player::kMax ? ours : theirs).push_back({o.type, o.count, static_cast<float>(hp_to_points(o.hp))});
+      if (o.region != goal && !(o.player == Player::kMax && o.region == g.region && !o.is_building())) continue;
+      Group c = o;
+      c.region = c.target = goal;
+      if (!c.is_building()) c.order = Order::kIdle, c.start = c.end = s.frame();
+      fight.add(c);
+      present[index_of(c.player)] = true;
     }
-    bool win = true;
-    if (!theirs.empty() && !ours.empty() && ours.size() <= model::kMaxGroups && theirs.size() <= model::kMaxGroups) {
-      try {
-        win = model::simulate_fight(m_.catalog(), ours, theirs, options_).winner == Player::kMax;
-      } catch (...) {
-        win = false;  // cannot happen for model-built armies; be conservative if it does
-      }
-    }
+    const bool win = !(present[0] && present[1]) || m_.resolve_combat(fight, goal, 0).winner == Player::kMax;
     verdicts_.emplace_back(key, win);
     return win;
   }
@@ -194,7 +187,6 @@ class SimulateRetreatStrategy final : public ScriptedStrategy {
     return best;
   }
 
-  model::FightOptions options_;
   std::vector<std::pair<std::pair<RegionId, RegionId>, bool>> verdicts_;
 };
 

@@ -31,6 +31,7 @@ class MctscdStrategy final : public Strategy {
     take(engine_.search(root, budget, executor), out);
   }
   bool anytime() const noexcept override { return true; }
+  bool restarts() const noexcept override { return false; }  // the tree is reused
 
  private:
   search::Mctscd<model::RtsGame> engine_;

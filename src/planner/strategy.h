@@ -3,7 +3,6 @@
 // factories; the planner owns one strategy per (algorithm, forward model).
 #pragma once
 
-#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,13 +31,16 @@ class Strategy {
   virtual void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept = 0;
   /// True when more time can improve the decision (the async loop keeps searching).
   virtual bool anytime() const noexcept { return false; }
+  /// True when every call starts its search afresh (Negamax's deepening, helped only by its
+  /// table), so the async loop lengthens its slices; false when the search keeps its tree
+  /// between calls (MCTSCD).
+  virtual bool restarts() const noexcept { return true; }
 };
 
 /// What a strategy is built from. The referenced objects outlive it.
 struct StrategyContext {
   const model::RtsGame& game;
   const PlannerConfig& config;
-  std::array<model::Upgrades, 2> upgrades;  ///< kMax, kMin
 };
 
 struct StrategyInfo {

@@ -318,9 +318,8 @@ TEST(Planner, AsyncBadSnapshotThrowsOnTheBotsThread) {
 TEST(Planner, DestructorStopsARunningSearch) {
   auto p = std::make_unique<Planner>(test::grid_graph(), make_config([](PlannerConfig& c) { c.threads = 2; c.async_slice_ms = 1; }));
   p->begin(skirmish());
-  std::this_thread::sleep_for(std::chrono::milliseconds(3));
-  p.reset();  // joins the worker; TSan and ASan check the rest
-  SUCCEED();
+  ASSERT_TRUE(wait_for_plan(*p).has_value());  // the worker is searching
+  p.reset();  // must stop and join it mid-search (TSan and ASan watch the rest)
 }
 
 }  // namespace
