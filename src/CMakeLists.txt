@@ -39,6 +39,8 @@ add_library(staralgo_model STATIC
   model/forward_model.cpp
   model/action_generator.cpp
   model/bias_policy.cpp
+  model/squad_scripts.cpp
+  model/portfolio_game.cpp
   model/evaluation.cpp
   model/fight.cpp
   model/fidelity.cpp)

@@ -26,7 +26,7 @@ struct ArenaOptions {
   double budget_ms = 5, budget_b_ms = -1, combat_noise = 0, travel_noise = 0;
   std::uint64_t iterations = 0;
   long long seed = 1;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, no_orders = false, no_convoy = false;
 };
 
 model::CombatModelKind parse_combat(const std::string& s) {
@@ -67,6 +67,8 @@ int run_arena(const ArenaOptions& o) {
   cfg.seed = static_cast<std::uint64_t>(o.seed);
   if (!o.world_combat.empty()) cfg.world.combat = parse_combat(o.world_combat);
   cfg.trace = !o.trace.empty();
+  cfg.observe_orders = !o.no_orders;
+  cfg.world.convoy = !o.no_convoy;
 
   const std::int64_t t0 = now_ns();
   mp.progress = [&](const planner::MatchResult& r, int total) {
@@ -162,6 +164,8 @@ Command register_arena(CLI::App& app) {
   sub->add_option("--travel-noise", o->travel_noise, "Travel time noise x: durations scaled by 1+U(-x,x)");
   sub->add_option("--log", o->log, "Write one JSON line per game here");
   sub->add_option("--trace", o->trace, "Write every decision of every game here (text)");
+  sub->add_flag("--no-orders", o->no_orders, "Snapshots without the orders under way (every squad looks idle)");
+  sub->add_flag("--no-convoy", o->no_convoy, "The world moves each group at its own speed (no convoys)");
   sub->add_flag("--quiet", o->quiet, "No progress line");
   sub->add_flag("--json", o->json, "Print JSON");
   return {sub, [o] { return run_arena(*o); }};

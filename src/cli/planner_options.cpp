@@ -54,9 +54,9 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
     else if (k == "max_depth") c.mctscd.max_depth = to_int(k, v);
     else if (k == "parallel") c.mctscd.parallel = parse_parallel(std::string(v));
     else if (k == "policy") {
-      if (v == "ucb1") c.mctscd.tree_policy = search::TreePolicy::kUcb1;
-      else if (v == "egreedy") c.mctscd.tree_policy = search::TreePolicy::kEpsilonGreedy;
-      else if (v == "informed") c.mctscd.tree_policy = search::TreePolicy::kInformedEpsilonGreedy;
+      if (v == "ucb1") c.tree_policy = search::TreePolicy::kUcb1;
+      else if (v == "egreedy") c.tree_policy = search::TreePolicy::kEpsilonGreedy;
+      else if (v == "informed") c.tree_policy = search::TreePolicy::kInformedEpsilonGreedy;
       else throw InvalidArgument(fmt::format("spec key 'policy': '{}' is not ucb1, egreedy or informed", v));
     } else if (k == "playouts") {
       if (v == "informed") c.mctscd.informed_playouts = true;
@@ -78,9 +78,34 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
       else if (v == "lanchester") c.model.combat = model::CombatModelKind::kLanchester;
       else throw InvalidArgument(fmt::format("spec key 'combat': '{}' is not sustained, decreased or lanchester", v));
     } else if (k == "retreat") c.model.allow_retreat = to_int(k, v) != 0;
+    else if (k == "actions") {
+      if (v == "scripts") c.actions = planner::ActionSpace::kScripts;
+      else if (v == "orders") c.actions = planner::ActionSpace::kOrders;
+      else throw InvalidArgument(fmt::format("spec key 'actions': '{}' is not scripts or orders", v));
+    } else if (k == "keep") c.portfolio.keep = to_number(k, v);
+    else if (k == "stability") c.portfolio.stability = to_number(k, v);
+    else if (k == "infer") c.portfolio.infer_opponent = to_int(k, v) != 0;
+    else if (k == "raid_margin") c.portfolio.scripts.raid_margin = to_number(k, v);
+    else if (k == "engage_margin") c.portfolio.scripts.engage_margin = to_number(k, v);
+    else if (k == "scripts") {
+      // A '+'-separated subset of the portfolio, e.g. scripts=hold+advance+fall-back.
+      std::uint8_t mask = 0;
+      std::string_view list = v;
+      while (!list.empty()) {
+        const auto plus = list.find('+');
+        const std::string name(list.substr(0, plus));
+        list = plus == std::string_view::npos ? std::string_view() : list.substr(plus + 1);
+        const model::Script sc = model::script_from_string(name.c_str());
+        if (sc == model::Script::kNone)
+          throw InvalidArgument(fmt::format("spec key 'scripts': '{}' is not a script (hold, advance, fall-back, gather, raid, defend, engage)", name));
+        mask = static_cast<std::uint8_t>(mask | (1u << static_cast<int>(sc)));
+      }
+      c.portfolio.scripts.enabled = mask;
+    }
     else
       throw InvalidArgument(fmt::format("spec '{}': unknown key '{}' (threads, seed, c, eps, horizon, max_depth, parallel, "
-                                        "policy, playouts, final, depth, children, tt_bits, playout_frames, combat, retreat)",
+                                        "policy, playouts, final, depth, children, tt_bits, playout_frames, combat, retreat, actions, keep, scripts, "
+                                        "raid_margin, engage_margin, stability, infer)",
                                         spec, k));
   }
 }

@@ -175,6 +175,15 @@ void ForwardModel::write_back(GameState& s, const CombatInput& in) const noexcep
     }
 }
 
+void ForwardModel::served_delays(const GameState& s, CombatInput& in) noexcept {
+  for (int side = 0; side < 2; ++side)
+    for (int k = 0; k < in.n[side]; ++k) {
+      Combatant& c = in.side[side][k];
+      const float served = 2.0f * s.group(c.group).engaged;
+      if (served > 0 && std::isfinite(c.delay)) c.delay = std::max(0.0f, c.delay - served);
+    }
+}
+
 void ForwardModel::remove_dead(GameState& s) const noexcept {
   for (int i = 0; i < s.size();)
     if (s.group(i).count == 0) s.remove(i);
@@ -198,6 +207,7 @@ void ForwardModel::schedule_attacks(GameState& s, RegionId r) const noexcept {
     CombatInput in;
     build_input(s, r, in);
     combat_->prepare(in);
+    served_delays(s, in);
     const float len = combat_->predict_length(in);
     if (std::isfinite(len)) end = now + std::clamp<Frame>(static_cast<Frame>(std::ceil(len)), 1, params_.max_attack_frames);
   } else {
@@ -249,6 +259,29 @@ void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> ac
         break;
     }
   }
+  if (params_.convoy) {
+    // Moves issued together from one region to one region end together, at the slowest arrival.
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      const GroupAction& ga = actions[i];
+      if (ga.group < 0 || ga.group >= s.size()) continue;
+      Group& g = s.group(ga.group);
+      if (g.player != p || g.start != now || (g.order != Order::kMove && g.order != Order::kRetreat)) continue;
+      Frame slowest = g.end;
+      for (std::size_t j = i + 1; j < actions.size(); ++j) {
+        const int h = actions[j].group;
+        if (h < 0 || h >= s.size()) continue;
+        const Group& o = s.group(h);
+        if (o.player == p && o.start == now && o.order == g.order && o.region == g.region && o.target == g.target)
+          slowest = std::max(slowest, o.end);
+      }
+      for (std::size_t j = i; j < actions.size(); ++j) {
+        const int h = actions[j].group;
+        if (h < 0 || h >= s.size()) continue;
+        Group& o = s.group(h);
+        if (o.player == p && o.start == now && o.order == g.order && o.region == g.region && o.target == g.target) o.end = slowest;
+      }
+    }
+  }
   for (int k = 0; k < n_attack; ++k) schedule_attacks(s, attack_regions[k]);
   if (simultaneous) s.set_first_mover(opponent(s.first_mover()));
 }
@@ -286,14 +319,26 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
       present[k] |= static_cast<std::uint8_t>(1u << index_of(g.player));
     }
     bool deaths = false;
+    std::uint8_t fought[kMaxGroups];  // present[k] gets bit 2 when region k fought this step
     for (int k = 0; k < nr && dt > 0; ++k) {
+      fought[k] = 0;
       if (present[k] != 3 || !in_contact(s, regions[k])) continue;
+      fought[k] = 1;
       build_input(s, regions[k], in);
       combat_->prepare(in);
+      served_delays(s, in);
       combat_->simulate(in, dt);
       write_back(s, in);
       deaths = true;
     }
+    // Time served in a fight counts towards the approach delay of the next step; a group not
+    // fighting starts afresh.
+    if (dt > 0)
+      for (Group& g : s.groups()) {
+        const int k = static_cast<int>(std::find(regions, regions + nr, g.region) - regions);
+        const bool in_fight = k < nr && fought[k] && exposed(g, now);
+        g.engaged = in_fight ? static_cast<std::uint8_t>(std::min(255.0f, std::round((2.0f * g.engaged + dt) / 2.0f))) : 0;
+      }
     if (deaths) remove_dead(s);
     s.set_frame(next);
     if (capped) return;
@@ -340,7 +385,10 @@ void ForwardModel::normalize_root(GameState& s) const noexcept {
       g.end = kFrameNever;
       continue;
     }
-    if (g.player == Player::kMax) {
+    // Committed orders (a move under way, a fight being fought) keep their end frame on both
+    // sides; everything else of kMax is free to act now.
+    const bool committed = (g.order == Order::kMove || g.order == Order::kRetreat || g.order == Order::kAttack) && g.end > now;
+    if (g.player == Player::kMax && !committed) {
       g.end = now;
       g.start = std::min(g.start, now);
     } else if (g.end < now) {

@@ -80,7 +80,8 @@ std::uint64_t GameState::hash() const noexcept {
         static_cast<std::uint64_t>(g.order) << 16 | static_cast<std::uint64_t>(g.region) << 24 |
         static_cast<std::uint64_t>(g.target) << 40 | static_cast<std::uint64_t>(g.count) << 56);
     mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(g.hp)) | static_cast<std::uint64_t>(static_cast<std::uint32_t>(g.end)) << 32);
-    mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(g.start)) | static_cast<std::uint64_t>(g.count >> 8) << 32);
+    mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(g.start)) | static_cast<std::uint64_t>(g.count >> 8) << 32 |
+        static_cast<std::uint64_t>(g.script) << 48);
   }
   h ^= h >> 33;
   h *= 0xff51afd7ed558ccdull;

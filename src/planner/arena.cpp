@@ -169,13 +169,19 @@ class Game {
       const double hp = std::clamp(pool, 1.0 / kHpOne, static_cast<double>(t.hit_points));
       u.hit_points = static_cast<float>(hp);
       u.shields = static_cast<float>(std::clamp(pool - hp, 0.0, static_cast<double>(t.shields)));
+      // Orders under way (fog-free: the enemy's too, as a bot's movement estimate would give).
+      std::optional<OrderObservation> order;
+      if (cfg_.observe_orders && !g.is_building() && g.end > s.frame &&
+          (g.order == Order::kMove || g.order == Order::kRetreat || g.order == Order::kAttack))
+        order = OrderObservation{g.order, g.target, std::nullopt, g.end, g.start};
       if (g.player != me) {
         u.last_seen = s.frame;
+        u.order = order;
         s.enemies.push_back(u);
       } else if (g.is_building()) {
         s.own_buildings.push_back(u);
       } else {
-        s.squads.push_back({i, {u}});
+        s.squads.push_back({i, {u}, order});
       }
     }
     return s;
@@ -200,14 +206,21 @@ class Game {
     }
     if (n == 0) return;
     wm_.apply(w_, p, {acts, static_cast<std::size_t>(n)});
-    if (cfg_.travel_noise > 0)
+    if (cfg_.travel_noise > 0) {
+      // One factor per convoy (groups sent from one region to one region together).
+      std::pair<std::uint32_t, double> factors[model::kMaxGroups];
+      int nf = 0;
       for (int i = 0; i < n; ++i) {
         Group& g = w_.group(acts[i].group);
         if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.start == now && g.end < kFrameNever) {
-          const double f = 1.0 + cfg_.travel_noise * (2.0 * rng_.uniform() - 1.0);
-          g.end = now + std::max<Frame>(1, static_cast<Frame>(std::lround((g.end - now) * f)));
+          const std::uint32_t key = static_cast<std::uint32_t>(g.region) << 16 | g.target;
+          int k = 0;
+          while (k < nf && factors[k].first != key) ++k;
+          if (k == nf) factors[nf++] = {key, 1.0 + cfg_.travel_noise * (2.0 * rng_.uniform() - 1.0)};
+          g.end = now + std::max<Frame>(1, static_cast<Frame>(std::lround((g.end - now) * factors[k].second)));
         }
       }
+    }
   }
 
   std::string describe(int side, const char* who, const Plan& plan) const {

@@ -7,6 +7,7 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <unordered_map>
 
 #include "root_state.h"
 #include "staralgo/core/error.h"
@@ -29,6 +30,7 @@ void PlannerConfig::validate() const {
     throw InvalidArgument(fmt::format("PlannerConfig.async_slice_ms = {}: must be in (0, 10000]", async_slice_ms));
   mctscd.validate();
   negamax.validate();
+  portfolio.validate();
   model.validate();
 }
 
@@ -45,7 +47,31 @@ struct Planner::Impl {
   std::unique_ptr<model::ForwardModel> model;
   std::unique_ptr<model::RtsGame> game;
   std::unique_ptr<Strategy> strategy;
-  Decision decision;  // reused buffer (a ChoiceSet is ~9 KB)
+  Decision decision;  // reused buffer
+  // Plan stability: the squad script each squad followed in the last plan, by squad id.
+  std::unordered_map<int, std::uint8_t> squad_scripts;
+
+  // Gives each squad's group the script the squad followed last time (groups shared by several
+  // squads take the first squad's).
+  void recall_scripts(RootState& root) const {
+    if (squad_scripts.empty()) return;
+    for (const SquadLink& l : root.squads) {
+      const auto it = squad_scripts.find(l.id);
+      const int g = it == squad_scripts.end() ? -1 : main_group(root.state, l);
+      if (g >= 0 && root.state.group(g).script == 0) root.state.group(g).script = it->second;
+    }
+  }
+  void remember_scripts(const RootState& root, const Decision& d) {
+    squad_scripts.clear();
+    for (const SquadLink& l : root.squads) {
+      const int g = main_group(root.state, l);
+      if (g < 0) continue;
+      std::uint8_t sc = root.state.group(g).script;  // committed squads keep theirs
+      for (int k = 0; k < d.n_actions; ++k)
+        if (d.actions[k].group == g) sc = d.scripts[k];
+      if (sc) squad_scripts[l.id] = sc;
+    }
+  }
 
   // Async mode. `mu` guards everything below; the worker owns `strategy` while running.
   std::thread worker;
@@ -73,7 +99,7 @@ struct Planner::Impl {
     model = std::make_unique<model::ForwardModel>(catalog, graph, up, config.model);
     upgrades = up;
     game = std::make_unique<model::RtsGame>(*model, eval);
-    strategy = find_strategy(config.algorithm)->make(StrategyContext{*game, config});
+    strategy = find_strategy(config.algorithm)->make(StrategyContext{*game, eval, config});
   }
 
   RootState observe(const Snapshot& s) {
@@ -84,7 +110,7 @@ struct Planner::Impl {
   Plan make_plan(const RootState& root, const Decision& d) const {
     Plan p;
     p.algorithm = config.algorithm;
-    p.orders = orders_from(root, *model, d.has_move ? &d.moves : nullptr, d.has_move ? &d.move : nullptr);
+    p.orders = orders_from(root, *model, d.has_move ? d.span() : std::span<const model::GroupAction>());
     p.value = std::isfinite(d.value) ? d.value : 0.0;
     p.ignored_units = root.ignored_units;
     p.groups = root.state.size();
@@ -173,8 +199,17 @@ Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
   Impl& im = *impl_;
   if (im.running) throw InvalidArgument("Planner::plan: a background search is running (call collect() first)");
   const std::int64_t t0 = now_ns();
-  const RootState root = im.observe(snapshot);
-  im.strategy->decide(root.state, budget, *im.executor, im.decision);
+  RootState root = im.observe(snapshot);
+  im.recall_scripts(root);
+  if (root.state.has_ready(Player::kMax) && !im.model->terminal(root.state)) {
+    im.strategy->decide(root.state, budget, *im.executor, im.decision);
+    im.remember_scripts(root, im.decision);
+  } else {
+    im.decision.has_move = false;  // every squad is committed (or the game is decided): nothing to choose
+    im.decision.n_actions = 0;
+    im.decision.value = 0;
+    im.decision.stats = {};
+  }
   Plan p = im.make_plan(root, im.decision);
   p.stats.elapsed_us = (now_ns() - t0) / 1000;
   return p;

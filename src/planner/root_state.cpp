@@ -14,10 +14,20 @@ namespace {
 
 constexpr int kMaxUnitCount = 10000;
 
+// A committed order, as the group will carry it (order kIdle: none).
+struct Commitment {
+  model::Order order = model::Order::kIdle;
+  RegionId target = kNoRegion;
+  Frame until = 0;
+  Frame issued = 0;
+  auto key() const { return std::make_tuple(static_cast<int>(order), static_cast<int>(target), until, issued); }
+};
+
 struct Accumulator {
   Player player;
   UnitTypeId type;
   RegionId region;
+  Commitment commit;
   long long count = 0;
   double pool_sum = 0;  // hit points + shields, points, summed over units
 };
@@ -42,7 +52,8 @@ class Builder {
       std::vector<std::tuple<UnitTypeId, RegionId, long long>> parts;
       for (std::size_t u = 0; u < sq.units.size(); ++u) {
         const std::string where = fmt::format("snapshot: squad {} unit {}", sq.id, u);
-        const auto placed = add(sq.units[u], Player::kMax, where, root.ignored_units, false);
+        const UnitObservation& uo = sq.units[u];
+        const auto placed = add(uo, Player::kMax, where, root.ignored_units, false, uo.order ? &*uo.order : (sq.order ? &*sq.order : nullptr));
         if (!placed) continue;
         const auto [type, region, count] = *placed;
         bool found = false;
@@ -53,12 +64,21 @@ class Builder {
       long long best = 0;
       for (const auto& [t, r, c] : parts)
         if (c > best) best = c, link.type = t, link.region = r, link.empty = false;
+      // The main group's commitment, to find the same group again.
+      for (std::size_t u = 0; u < sq.units.size() && !link.empty; ++u)
+        if (const OrderObservation* o = sq.units[u].order ? &*sq.units[u].order : (sq.order ? &*sq.order : nullptr)) {
+          const Commitment c = commitment(*o, link.region, fmt::format("snapshot: squad {} unit {}", sq.id, u));
+          if (c.order != model::Order::kIdle) link.order = c.order, link.target = c.target, link.until = c.until;
+          break;
+        }
       root.squads.push_back(link);
     }
     for (std::size_t u = 0; u < snap_.own_buildings.size(); ++u)
-      add(snap_.own_buildings[u], Player::kMax, fmt::format("snapshot: own_buildings[{}]", u), root.ignored_units, true);
-    for (std::size_t u = 0; u < snap_.enemies.size(); ++u)
-      add(snap_.enemies[u], Player::kMin, fmt::format("snapshot: enemies[{}]", u), root.ignored_units, false);
+      add(snap_.own_buildings[u], Player::kMax, fmt::format("snapshot: own_buildings[{}]", u), root.ignored_units, true, nullptr);
+    for (std::size_t u = 0; u < snap_.enemies.size(); ++u) {
+      const UnitObservation& e = snap_.enemies[u];
+      add(e, Player::kMin, fmt::format("snapshot: enemies[{}]", u), root.ignored_units, false, e.order ? &*e.order : nullptr);
+    }
 
     if (acc_.size() > static_cast<std::size_t>(model::kMaxGroups))
       throw CapacityError(fmt::format("snapshot: the armies need {} groups (one per player, unit type and region); the "
@@ -68,6 +88,12 @@ class Builder {
     for (const Accumulator& a : acc_) {
       model::Group g = model_.make_group(a.player, a.type, static_cast<int>(a.count), a.region, f);
       g.hp = std::max<HitPoints>(1, hp_from_points(a.pool_sum / static_cast<double>(a.count)));
+      if (a.commit.order != model::Order::kIdle && !g.is_building()) {
+        g.order = a.commit.order;
+        g.target = a.commit.target;
+        g.end = a.commit.until;
+        g.start = a.commit.issued;
+      }
       st.add(g);
     }
     model_.normalize_root(st);
@@ -77,7 +103,41 @@ class Builder {
  private:
   using Placed = std::tuple<UnitTypeId, RegionId, long long>;
 
-  std::optional<Placed> add(const UnitObservation& o, Player p, const std::string& where, int& ignored, bool must_be_building) {
+  // What an observed order commits the units to (kIdle: nothing; done or holding orders are
+  // free to change). Throws InvalidArgument naming the field.
+  Commitment commitment(const OrderObservation& o, RegionId here, const std::string& where) const {
+    Commitment c;
+    const Frame f = snap_.frame;
+    if (o.order != model::Order::kMove && o.order != model::Order::kRetreat && o.order != model::Order::kAttack &&
+        o.order != model::Order::kIdle)
+      throw InvalidArgument(fmt::format("{}: order {} is not move, retreat, attack or hold", where, model::to_string(o.order)));
+    if (o.until > f + 24 * 3600) throw InvalidArgument(fmt::format("{}: order until {} is more than an hour after frame {}", where, o.until, f));
+    if (o.issued < -1 || o.issued > f) throw InvalidArgument(fmt::format("{}: order issued {} is not in [-1, frame {}]", where, o.issued, f));
+    if (o.order == model::Order::kIdle || o.until <= f) return c;
+    RegionId target = here;
+    if (o.order != model::Order::kAttack) {
+      if (o.target != kNoRegion) {
+        if (o.target >= graph_.size())
+          throw InvalidArgument(fmt::format("{}: order target region {} is out of range (the graph has {} regions)", where, o.target, graph_.size()));
+        target = o.target;
+      } else if (o.target_position) {
+        UnitObservation probe;
+        probe.position = o.target_position;
+        target = const_cast<Builder*>(this)->place(probe, where + " order target");
+      } else {
+        throw InvalidArgument(fmt::format("{}: a {} order needs a target region or position", where, model::to_string(o.order)));
+      }
+      if (target == here) return c;  // arriving: free to act
+    }
+    c.order = o.order;
+    c.target = target;
+    c.until = o.until;
+    c.issued = o.issued >= 0 ? o.issued : std::max(0, f - model_.params().disengage_frames);
+    return c;
+  }
+
+  std::optional<Placed> add(const UnitObservation& o, Player p, const std::string& where, int& ignored, bool must_be_building,
+                            const OrderObservation* order) {
     const model::UnitType* t = nullptr;
     if (o.type_id >= 0) {
       if (!catalog_.contains(o.type_id)) throw InvalidArgument(fmt::format("{}: unknown unit type id {}", where, o.type_id));
@@ -111,9 +171,10 @@ class Builder {
     if (p == Player::kMin && (o.last_seen < -1 || o.last_seen > snap_.frame))
       throw InvalidArgument(fmt::format("{}: last_seen {} is not in [-1, frame {}]", where, o.last_seen, snap_.frame));
     const RegionId r = place(o, where);
-    auto key = std::make_tuple(index_of(p), static_cast<int>(t->id), static_cast<int>(r));
+    const Commitment commit = order && !t->is_building ? commitment(*order, r, where) : Commitment{};
+    auto key = std::make_tuple(index_of(p), static_cast<int>(t->id), static_cast<int>(r), commit.key());
     auto [it, fresh] = index_.emplace(key, static_cast<int>(acc_.size()));
-    if (fresh) acc_.push_back({p, t->id, r});
+    if (fresh) acc_.push_back({p, t->id, r, commit});
     Accumulator& a = acc_[it->second];
     if (a.count + o.count > 0xFFFF)
       throw CapacityError(fmt::format("{}: more than {} {} in region {}", where, 0xFFFF, t->name, r));
@@ -147,7 +208,7 @@ class Builder {
   const model::RegionGraph& graph_;
   const RegionLocator& locate_;
   std::vector<Accumulator> acc_;
-  std::map<std::tuple<int, int, int>, int> index_;
+  std::map<std::tuple<int, int, int, std::tuple<int, int, Frame, Frame>>, int> index_;
 };
 
 }  // namespace
@@ -156,19 +217,34 @@ RootState build_root(const Snapshot& snapshot, const model::ForwardModel& model,
   return Builder(snapshot, model, locate).build();
 }
 
-std::vector<SquadOrder> orders_from(const RootState& root, const model::ForwardModel& model, const model::ChoiceSet* moves,
-                                    const model::JointAction* move) {
+int main_group(const model::GameState& s, const SquadLink& l) noexcept {
+  if (l.empty) return -1;
+  for (int pass = 0; pass < 2; ++pass) {  // its own group first, then any of its kind
+    for (int g = 0; g < s.size(); ++g) {
+      const model::Group& grp = s.group(g);
+      if (grp.player != Player::kMax || grp.type != l.type || grp.region != l.region) continue;
+      const bool own = l.order == model::Order::kIdle ? grp.end <= s.frame()
+                                                      : grp.order == l.order && grp.target == l.target && grp.end == l.until;
+      if (pass == 1 || own) return g;
+    }
+  }
+  return -1;
+}
+
+std::vector<SquadOrder> orders_from(const RootState& root, const model::ForwardModel& model,
+                                    std::span<const model::GroupAction> actions) {
   const model::GameState& s = root.state;
   const model::RegionGraph& graph = model.graph();
   // Apply kMax's decision to a copy to learn each group's end frame (arrival, attack length).
   model::GameState after = s;
-  if (moves && move && moves->player == Player::kMax) {
-    model::apply_joint(model, after, *moves, *move);  // leaders and their followers
+  if (!actions.empty()) {
+    model.apply(after, Player::kMax, actions);
   } else {
     model::GroupAction ga[model::kMaxGroups];
     int n = 0;
     for (int g = 0; g < s.size(); ++g)
-      if (s.group(g).player == Player::kMax && !s.group(g).is_building()) ga[n++] = {static_cast<std::int16_t>(g), {model::Order::kIdle, s.group(g).region}};
+      if (s.group(g).player == Player::kMax && !s.group(g).is_building() && s.group(g).end <= s.frame())
+        ga[n++] = {static_cast<std::int16_t>(g), {model::Order::kIdle, s.group(g).region}};
     model.apply(after, Player::kMax, {ga, static_cast<std::size_t>(n)});
   }
   std::vector<SquadOrder> out;
@@ -182,11 +258,7 @@ std::vector<SquadOrder> orders_from(const RootState& root, const model::ForwardM
       out.push_back(o);
       continue;
     }
-    int gi = -1;
-    for (int g = 0; g < s.size() && gi < 0; ++g) {
-      const model::Group& grp = s.group(g);
-      if (grp.player == Player::kMax && grp.type == l.type && grp.region == l.region) gi = g;
-    }
+    const int gi = main_group(s, l);
     o.region = l.region;
     o.target_region = l.region;
     o.order = model::Order::kIdle;

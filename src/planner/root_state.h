@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "staralgo/model/action_generator.h"
@@ -21,6 +22,9 @@ struct SquadLink {
   bool empty = true;
   UnitTypeId type = 0;
   RegionId region = kNoRegion;
+  model::Order order = model::Order::kIdle;  ///< a committed order of its main group (kIdle: none)
+  RegionId target = kNoRegion;
+  Frame until = 0;
 };
 
 struct RootState {
@@ -33,9 +37,12 @@ struct RootState {
 /// CapacityError when the armies need more than kMaxGroups groups.
 RootState build_root(const Snapshot& snapshot, const model::ForwardModel& model, const RegionLocator& locate);
 
-/// The orders of a root decision: `moves` are kMax's choices at `root.state`, `move` the pick
-/// (nullptr: every squad holds).
+/// The group squad `l` follows in `s` (-1 when none).
+int main_group(const model::GameState& s, const SquadLink& l) noexcept;
+
+/// The orders of a root decision: the new orders of kMax's ready groups (empty: every ready
+/// squad holds; committed squads keep their orders).
 std::vector<SquadOrder> orders_from(const RootState& root, const model::ForwardModel& model,
-                                    const model::ChoiceSet* moves, const model::JointAction* move);
+                                    std::span<const model::GroupAction> actions);
 
 }  // namespace staralgo::planner

@@ -81,16 +81,21 @@ class Reader {
       return bases_[i];
     }
     if (j.contains("natural")) {
-      // The nearest other base region (by ground) to the start's region.
+      // The nearest other base region (by ground) to the start's region that is no nearer to
+      // another start: a natural is never the other side's (on Heartbreak Ridge both starts'
+      // nearest base was the same central one). When every base is as near to another start,
+      // the natural lies inside the start's own region (coarse decompositions merge them).
       const RegionId s = start(integer(j["natural"], path + ".natural", 0, 63), path);
       RegionId best = kNoRegion;
       float best_d = model::kUnreachable;
       for (RegionId b : bases_) {
         const float d = graph_.ground_distance(s, b);
-        if (b != s && d < best_d) best_d = d, best = b;
+        if (b == s || !(d < model::kUnreachable)) continue;
+        bool others_nearer = false;
+        for (RegionId o : starts_) others_nearer |= o != s && graph_.ground_distance(o, b) <= d;
+        if (!others_nearer && d < best_d) best_d = d, best = b;
       }
-      if (best == kNoRegion) throw InvalidArgument(fmt::format("{}: {}.natural: no base reachable from that start", source_, path));
-      return best;
+      return best == kNoRegion ? s : best;
     }
     if (!j["middle"].is_boolean() || !j["middle"].get<bool>()) fail(path + ".middle", "must be true");
     return graph_.nearest_region({graph_.map_width_px() / 2.0f, graph_.map_height_px() / 2.0f});

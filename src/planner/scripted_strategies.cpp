@@ -22,19 +22,23 @@ class ScriptedStrategy : public Strategy {
   explicit ScriptedStrategy(const StrategyContext& c) : m_(c.game.model()), game_(c.game) {}
   void decide(const GameState& root, const SearchBudget&, Executor&, Decision& out) noexcept override {
     const std::int64_t t0 = now_ns();
-    out = Decision{};
+    out.n_actions = 0;
+    out.has_move = false;
+    out.value = 0;
+    out.stats = {};
     if (m_.terminal(root) || m_.to_move(root) != Player::kMax) return;
-    model::collect_choices(m_, root, Player::kMax, out.moves);
-    out.move.n = out.moves.n;
+    model::collect_choices(m_, root, Player::kMax, moves_);
+    move_.n = moves_.n;
     prepare(root);
-    for (int i = 0; i < out.moves.n; ++i) {
-      const model::GroupChoice& c = out.moves.choice[i];
+    for (int i = 0; i < moves_.n; ++i) {
+      const model::GroupChoice& c = moves_.choice[i];
       const Action want = pick(root, c.group, c);
       int k = 0;
       for (int a = 0; a < c.n; ++a)
         if (c.actions[a] == want) k = a;
-      out.move.pick[i] = static_cast<std::uint8_t>(k);
+      move_.pick[i] = static_cast<std::uint8_t>(k);
     }
+    out.set_joint(moves_, move_);
     out.has_move = true;
     out.value = game_.value(root);
     out.stats.iterations = 1;
@@ -92,6 +96,8 @@ class ScriptedStrategy : public Strategy {
 
   const model::ForwardModel& m_;
   const model::RtsGame& game_;
+  model::ChoiceSet moves_;  // buffers (a ChoiceSet is ~9 KB)
+  model::JointAction move_;
 };
 
 class RandomStrategy final : public ScriptedStrategy {

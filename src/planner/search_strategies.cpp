@@ -1,25 +1,43 @@
-// The two search strategies, and the one place MCTSCD and Negamax are instantiated for the RTS
-// game (tests and benches link these instances through the planner library).
+// The search strategies, and the one place MCTSCD and Negamax are instantiated for the RTS
+// games (tests and benches link these instances through the planner library).
+//
+// Two action spaces (PlannerConfig::actions): `scripts` (default) searches over squad scripts
+// (model/portfolio_game.h), one squad per decision; `orders` is the original abstraction, a
+// joint action of one order per group (model/rts_game.h).
+#include <algorithm>
+
 #include "search/mctscd_impl.h"
 #include "search/negamax_impl.h"
+#include "staralgo/core/clock.h"
+#include "staralgo/model/portfolio_game.h"
 #include "strategy.h"
 
 namespace staralgo::search {
 static_assert(DurativeGame<model::RtsGame>);
+static_assert(DurativeGame<model::PortfolioGame>);
 template class Mctscd<model::RtsGame>;
 template class Negamax<model::RtsGame>;
+template class Mctscd<model::PortfolioGame>;
+template class Negamax<model::PortfolioGame>;
 }  // namespace staralgo::search
 
 namespace staralgo::planner {
+
+void Decision::set_joint(const model::ChoiceSet& moves, const model::JointAction& move) noexcept {
+  n_actions = 0;
+  for (int i = 0; i < moves.n; ++i) scripts[n_actions] = 0, actions[n_actions++] = {moves.choice[i].group, model::picked(moves, move, i)};
+  for (int f = 0; f < moves.n_followers; ++f)
+    scripts[n_actions] = 0, actions[n_actions++] = {moves.follower[f], model::picked(moves, move, moves.follows[f])};
+}
 
 namespace {
 
 // Both engines' results carry the same fields; the decision takes them over.
 template <class Result>
 void take(Result&& r, Decision& out) noexcept {
-  out.moves = r.root_moves;
-  out.move = r.move;
   out.has_move = r.has_move;
+  if (r.has_move) out.set_joint(r.root_moves, r.move);
+  else out.n_actions = 0;
   out.value = r.value;
   out.stats = std::move(r.stats);
 }
@@ -50,18 +68,171 @@ class NegamaxStrategy final : public Strategy {
   bool anytime_;
 };
 
+// ---- squad scripts --------------------------------------------------------------------------
+
+using model::PortfolioGame;
+
+// Plays kMax's squads at the root frame: `pick(state, choices, move)` chooses each squad's
+// option (a squad with one option takes it), then reads the orders every ready group got.
+template <class Pick>
+void decide_squads(const PortfolioGame& game, const model::GameState& root, Decision& out, Pick&& pick) noexcept {
+  model::GameState s = root;
+  auto choices = std::make_unique<model::SquadChoices>();  // 4 KB; once per call
+  model::ScriptMove mv;
+  for (int guard = 0; guard < model::kMaxGroups; ++guard) {
+    if (game.terminal(s) || game.to_move(s) != Player::kMax || s.frame() != root.frame()) break;
+    game.moves(s, Player::kMax, *choices);
+    if (choices->n == 0) break;
+    if (choices->n == 1) game.decode(*choices, 0, mv);
+    else pick(s, *choices, mv);
+    game.apply(s, *choices, mv);
+  }
+  out.n_actions = 0;
+  for (int g = 0; g < root.size(); ++g) {
+    const model::Group& before = root.group(g);
+    if (before.player != Player::kMax || before.is_building() || before.end > root.frame()) continue;
+    const model::Group& after = s.group(g);
+    out.scripts[out.n_actions] = after.script;
+    out.actions[out.n_actions++] = {static_cast<std::int16_t>(g), {after.order == model::Order::kNothing ? model::Order::kIdle : after.order, after.target}};
+  }
+  out.has_move = out.n_actions > 0;
+}
+
+// The move of `choices` that means the same as `want` (-1 when none does).
+int find_option(const model::SquadChoices& choices, const model::ScriptMove& want) noexcept {
+  for (int o = 0; o < choices.n; ++o)
+    if (choices.option[o].script == want.option.script && choices.option[o].fight == want.option.fight &&
+        choices.option[o].goal == want.option.goal)
+      return o;
+  return -1;
+}
+
+class PortfolioMctscdStrategy final : public Strategy {
+ public:
+  PortfolioMctscdStrategy(const StrategyContext& c, search::MctscdParams p)
+      : game_(c.game.model(), c.eval, c.config.portfolio), engine_(game_, p), stability_(c.config.portfolio.stability),
+        infer_(c.config.portfolio.infer_opponent) {}
+  void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
+    model::GameState start = root;
+    if (infer_) game_.infer_scripts(start, Player::kMin);
+    auto r = engine_.search(start, budget, executor);
+    keep_previous(root, r);
+    int next = 0;
+    // The searched line decides the squads it covers; the rest keep their script (or hold).
+    decide_squads(game_, root, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+      const int o = next < r.line_length ? find_option(ch, r.line[next]) : -1;
+      if (o >= 0) {
+        ++next;
+        game_.decode(ch, static_cast<std::uint64_t>(o), mv);
+      } else {
+        next = r.line_length;
+        game_.most_probable(s, ch, mv);
+      }
+    });
+    out.value = r.value;
+    out.stats = std::move(r.stats);
+  }
+  bool anytime() const noexcept override { return true; }
+  bool restarts() const noexcept override { return false; }
+
+ private:
+  // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
+  // the planner) unless the search found an option better by more than `stability` in mean.
+  void keep_previous(const model::GameState& root, search::MctscdResult<PortfolioGame>& r) noexcept {
+    if (r.line_length == 0 || stability_ <= 0) return;
+    const model::SquadChoices& ch = r.root_moves;
+    if (ch.squad.n == 0) return;
+    const int cur = PortfolioGame::option_of(ch, static_cast<model::Script>(root.group(ch.squad.members[0]).script));
+    if (cur < 0 || find_option(ch, r.line[0]) == cur) return;
+    model::ScriptMove keep;
+    game_.decode(ch, static_cast<std::uint64_t>(cur), keep);
+    double best_mean = -2, cur_mean = -2;
+    for (int k = 0; k < r.n_children; ++k) {
+      if (r.children[k].move_hash == r.line[0].hash()) best_mean = r.children[k].mean;
+      if (r.children[k].move_hash == keep.hash() && r.children[k].visits > 0) cur_mean = r.children[k].mean;
+    }
+    if (cur_mean > -2 && best_mean - cur_mean < stability_) {
+      r.line[0] = keep;
+      r.line_length = 1;
+    }
+  }
+
+  PortfolioGame game_;
+  search::Mctscd<PortfolioGame> engine_;
+  double stability_;
+  bool infer_;
+};
+
+// Negamax decides one squad per search, splitting the budget over the squads still to decide.
+class PortfolioNegamaxStrategy final : public Strategy {
+ public:
+  PortfolioNegamaxStrategy(const StrategyContext& c, search::NegamaxParams p)
+      : game_(c.game.model(), c.eval, c.config.portfolio), engine_(game_, p), anytime_(p.iterative_deepening),
+        c_infer_(c.config.portfolio.infer_opponent) {}
+  void decide(const model::GameState& root, const SearchBudget& budget, Executor&, Decision& out) noexcept override {
+    search::SearchStats total;
+    double value = 0;
+    const std::int64_t t0 = now_ns();
+    model::GameState start = root;
+    if (c_infer_) game_.infer_scripts(start, Player::kMin);
+    decide_squads(game_, start, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+      SearchBudget b = budget;
+      const int left = std::max(1, squads_left(s));
+      if (budget.has_deadline()) b.deadline_ns = now_ns() + std::max<std::int64_t>(0, (budget.deadline_ns - now_ns()) / left);
+      if (budget.iterations) b.iterations = std::max<std::uint64_t>(1, budget.iterations / static_cast<std::uint64_t>(left));
+      auto r = engine_.search(s, b);
+      const int o = r.has_move ? find_option(ch, r.move) : -1;
+      if (o >= 0) game_.decode(ch, static_cast<std::uint64_t>(o), mv);
+      else game_.most_probable(s, ch, mv);
+      value = r.value;
+      total.iterations += r.stats.iterations;
+      total.nodes += r.stats.nodes;
+      total.tt_hits += r.stats.tt_hits;
+      total.max_depth = std::max(total.max_depth, r.stats.max_depth);
+    });
+    total.elapsed_us = (now_ns() - t0) / 1000;
+    out.value = value;
+    out.stats = std::move(total);
+  }
+  bool anytime() const noexcept override { return anytime_; }
+
+ private:
+  // Ready squads of kMax: distinct (region, flyer) among its ready groups.
+  static int squads_left(const model::GameState& s) noexcept {
+    RegionId seen[model::kMaxGroups];
+    bool fly[model::kMaxGroups];
+    int n = 0;
+    for (const model::Group& g : s.groups()) {
+      if (g.player != Player::kMax || g.is_building() || g.end > s.frame()) continue;
+      int k = 0;
+      while (k < n && !(seen[k] == g.region && fly[k] == g.is_flyer())) ++k;
+      if (k == n) seen[n] = g.region, fly[n++] = g.is_flyer();
+    }
+    return n;
+  }
+
+  PortfolioGame game_;
+  search::Negamax<PortfolioGame> engine_;
+  bool anytime_;
+  bool c_infer_;
+};
+
 }  // namespace
 
 std::unique_ptr<Strategy> make_mctscd(const StrategyContext& c) {
   search::MctscdParams p = c.config.mctscd;
   p.threads = c.config.threads;
   p.seed = c.config.seed;
+  const bool scripts = c.config.actions == ActionSpace::kScripts;
+  p.tree_policy = c.config.tree_policy.value_or(scripts ? search::TreePolicy::kUcb1 : p.tree_policy);
+  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p);
   return std::make_unique<MctscdStrategy>(c.game, p);
 }
 
 std::unique_ptr<Strategy> make_negamax(const StrategyContext& c) {
   search::NegamaxParams p = c.config.negamax;
   p.seed = c.config.seed;
+  if (c.config.actions == ActionSpace::kScripts) return std::make_unique<PortfolioNegamaxStrategy>(c, p);
   return std::make_unique<NegamaxStrategy>(c.game, p);
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,13 +16,18 @@
 
 namespace staralgo::planner {
 
-/// kMax's decision at the root (has_move false: nothing to decide).
+/// kMax's decision at the root (has_move false: nothing to decide): the new order of each of
+/// kMax's ready groups that gets one.
 struct Decision {
-  model::ChoiceSet moves;
-  model::JointAction move;
+  model::GroupAction actions[model::kMaxGroups];
+  std::uint8_t scripts[model::kMaxGroups] = {};  ///< the squad script behind each action (0: none)
+  int n_actions = 0;
   bool has_move = false;
   double value = 0;
   search::SearchStats stats;
+  /// Takes a joint action over `moves` (leaders and their followers) as the decision.
+  void set_joint(const model::ChoiceSet& moves, const model::JointAction& move) noexcept;
+  std::span<const model::GroupAction> span() const noexcept { return {actions, static_cast<std::size_t>(n_actions)}; }
 };
 
 class Strategy {
@@ -40,6 +46,7 @@ class Strategy {
 /// What a strategy is built from. The referenced objects outlive it.
 struct StrategyContext {
   const model::RtsGame& game;
+  const model::Evaluation& eval;
   const PlannerConfig& config;
 };
 

@@ -503,20 +503,29 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
     std::uint32_t handle;
   };
   Entry entries[512];
+  std::uint64_t handle_visits[512];
   int ne = 0;
   for (int t = 0; t < trees && roots_ok; ++t)
     for (std::uint32_t c = im.node(im.roots[t]).first_child.load(std::memory_order_acquire); c != kNullNode; c = im.node(c).next_sibling) {
       const std::uint64_t hsh = im.data(c).move_hash;
       int k = 0;
       while (k < ne && entries[k].hash != hsh) ++k;
+      const std::uint64_t v = im.node(c).visits.load(std::memory_order_relaxed);
       if (k == ne) {
         if (ne == 512) continue;
-        entries[ne++] = Entry{hsh, 0, 0.0, c};
+        entries[ne] = Entry{hsh, 0, 0.0, c};
+        handle_visits[ne++] = v;
+      } else if (v > handle_visits[k]) {
+        entries[k].handle = c;  // the tree that visited this move most continues the line
+        handle_visits[k] = v;
       }
-      entries[k].visits += im.node(c).visits.load(std::memory_order_relaxed);
+      entries[k].visits += v;
       entries[k].sum += im.node(c).value_sum.load(std::memory_order_relaxed);
     }
   int best = -1;
+  for (int k = 0; k < ne && result.n_children < MctscdResult<G>::kMaxChildren; ++k)
+    result.children[result.n_children++] = {entries[k].hash, entries[k].visits,
+                                            entries[k].visits ? entries[k].sum / static_cast<double>(entries[k].visits) : 0.0};
   for (int k = 0; k < ne; ++k) {
     if (entries[k].visits == 0) continue;
     if (best < 0) {
@@ -533,6 +542,24 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
     game.load_move(im.data(entries[best].handle).move(), result.move);
     result.value = entries[best].sum / static_cast<double>(entries[best].visits);
     result.move_visits = entries[best].visits;
+    result.line[0] = result.move;
+    result.line_length = 1;
+    // The line: most visited children while the root's mover decides again at the root frame.
+    for (std::uint32_t h = entries[best].handle; result.line_length < MctscdResult<G>::kMaxLine;) {
+      const Node& hn = im.node(h);
+      if (hn.player != root_player) break;
+      game.load_state(im.data(h).state(), w0.scratch);
+      if (game.frame(w0.scratch) != im.root_frame) break;
+      std::uint32_t next = kNullNode;
+      std::uint32_t next_visits = 0;
+      for (std::uint32_t c = hn.first_child.load(std::memory_order_acquire); c != kNullNode; c = im.node(c).next_sibling) {
+        const std::uint32_t v = im.node(c).visits.load(std::memory_order_relaxed);
+        if (v > next_visits) next = c, next_visits = v;
+      }
+      if (next == kNullNode) break;
+      game.load_move(im.data(next).move(), result.line[result.line_length++]);
+      h = next;
+    }
   } else {
     game.most_probable(w0.state, result.root_moves, result.move);  // no iteration finished in time
   }

@@ -324,3 +324,68 @@ TEST(Planner, DestructorStopsARunningSearch) {
 
 }  // namespace
 }  // namespace staralgo::planner
+
+namespace staralgo::planner {
+namespace {
+
+// Orders in the snapshot: a squad under way is not re-planned (the plan echoes its order and
+// arrival), an idle one is; the enemy's move is seen as a move.
+TEST(PlannerOrders, CommittedSquadsKeepTheirOrders) {
+  for (const char* algo : {"mctscd", "negamax", "attack-nearest"}) {
+    Planner planner(test::grid_graph(), test_util::make_config([&](PlannerConfig& c) { c.algorithm = algo; }));
+    Snapshot s = skirmish();
+    s.squads[0].order = OrderObservation{model::Order::kMove, 2, std::nullopt, s.frame + 100, s.frame - 20};
+    UnitObservation moving = unit("Protoss_Dragoon", 2, 10);
+    moving.order = OrderObservation{model::Order::kMove, 9, std::nullopt, s.frame + 50, -1};
+    s.enemies.push_back(moving);
+    const Plan p = planner.plan(s, SearchBudget::capped(50));
+    ASSERT_EQ(p.orders.size(), s.squads.size());
+    EXPECT_EQ(p.orders[0].order, model::Order::kMove) << algo;
+    EXPECT_EQ(p.orders[0].target_region, 2) << algo;
+    EXPECT_EQ(p.orders[0].expected_arrival, s.frame + 100) << algo;
+    const model::GameState root = planner.observe(s);
+    int committed = 0;
+    for (const model::Group& g : root.groups())
+      if (!g.is_building() && g.end > root.frame()) {
+        ++committed;
+        EXPECT_EQ(g.order, model::Order::kMove);
+      }
+    EXPECT_EQ(committed, 3) << algo;  // marines, medics and the moving dragoons
+  }
+}
+
+TEST(PlannerOrders, BadOrdersAreNamedErrors) {
+  Planner planner(test::grid_graph());
+  Snapshot s = skirmish();
+  s.squads[0].order = OrderObservation{model::Order::kMove, 99, std::nullopt, s.frame + 100, -1};
+  try {
+    planner.plan(s, SearchBudget::capped(5));
+    FAIL() << "accepted a move to region 99";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("order target region 99"), std::string::npos) << e.what();
+  }
+  s.squads[0].order = OrderObservation{model::Order::kMove, kNoRegion, std::nullopt, s.frame + 100, -1};
+  EXPECT_THROW(planner.plan(s, SearchBudget::capped(5)), InvalidArgument);
+  s.squads[0].order = OrderObservation{model::Order::kMove, 2, std::nullopt, s.frame + 100, s.frame + 5};
+  EXPECT_THROW(planner.plan(s, SearchBudget::capped(5)), InvalidArgument);
+}
+
+// The portfolio search and the orders search both give one legal order per squad, and
+// iteration-capped portfolio runs are deterministic.
+TEST(PlannerScripts, BothActionSpacesPlanAndScriptsAreDeterministic) {
+  for (ActionSpace a : {ActionSpace::kScripts, ActionSpace::kOrders}) {
+    auto cfg = test_util::make_config([&](PlannerConfig& c) { c.actions = a; });
+    Planner p1(test::grid_graph(), cfg), p2(test::grid_graph(), cfg);
+    const Plan x = p1.plan(skirmish(), SearchBudget::capped(200));
+    const Plan y = p2.plan(skirmish(), SearchBudget::capped(200));
+    ASSERT_EQ(x.orders.size(), 3u);
+    for (std::size_t i = 0; i < x.orders.size(); ++i) {
+      EXPECT_EQ(x.orders[i].order, y.orders[i].order);
+      EXPECT_EQ(x.orders[i].target_region, y.orders[i].target_region);
+    }
+    EXPECT_EQ(x.stats.iterations, 200u);
+  }
+}
+
+}  // namespace
+}  // namespace staralgo::planner

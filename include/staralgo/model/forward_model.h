@@ -46,6 +46,10 @@ struct ModelParams {
   /// marines and medics moves as one) and shrinks the joint action space. false: the
   /// original's one decision per group.
   bool move_together = true;
+  /// Groups of one player sent from one region to the same region in one apply() travel as a
+  /// convoy, at the pace of the slowest (as a bot moves a squad): they arrive together instead
+  /// of in waves. false: each group at its own top speed.
+  bool convoy = true;
   CombatModelKind combat = CombatModelKind::kDecreased;
   CombatParams combat_params;
   DamageOptions damage;
@@ -107,6 +111,8 @@ class ForwardModel {
   }
   int build_input(const GameState& s, RegionId r, CombatInput& in) const noexcept;
   void write_back(GameState& s, const CombatInput& in) const noexcept;
+  /// After prepare(): delays shortened by the time each group has already fought.
+  static void served_delays(const GameState& s, CombatInput& in) noexcept;
   void schedule_attacks(GameState& s, RegionId r) const noexcept;
   void remove_dead(GameState& s) const noexcept;
 

@@ -28,7 +28,10 @@ struct Group {
   RegionId region = 0;          ///< where it is (a moving group: its source until it arrives)
   RegionId target = 0;          ///< destination of Move/Retreat, else == region
   std::uint16_t count = 0;
-  std::uint16_t reserved = 0;
+  std::uint8_t script = 0;      ///< the squad script it follows (portfolio search; 0: none)
+  /// Frames (in steps of 2, saturating) the group has spent in its current fight, so a fight
+  /// advanced in steps keeps the approach delay it has already served (0: not fighting).
+  std::uint8_t engaged = 0;
   HitPoints hp = 0;             ///< average per unit, hit points + shields, 1/256
   Frame start = 0;              ///< frame the order was issued
   Frame end = 0;                ///< frame the order completes

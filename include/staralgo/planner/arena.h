@@ -34,6 +34,9 @@ struct ArenaConfig {
   double draw_margin = 0.05;        ///< |destroy-score balance| below this at the limit is a draw
   std::uint64_t seed = 1;
   bool trace = false;               ///< record every decision in GameRecord::trace
+  /// Snapshots carry the orders under way (own: what was ordered; enemy: fog-free movement) so
+  /// planners see committed squads as committed; false: every squad looks idle (the old world).
+  bool observe_orders = true;
   void validate() const;            ///< throws InvalidArgument naming the bad field
 };
 

@@ -26,6 +26,7 @@
 
 #include "staralgo/core/budget.h"
 #include "staralgo/model/forward_model.h"
+#include "staralgo/model/portfolio_game.h"
 #include "staralgo/model/region_graph.h"
 #include "staralgo/model/unit_catalog.h"
 #include "staralgo/planner/plan.h"
@@ -36,8 +37,17 @@
 
 namespace staralgo::planner {
 
+/// What the searches choose between. kScripts: one squad script per squad (hold, advance,
+/// fall back, gather, raid, defend, engage; model/squad_scripts.h), playouts driven by scripts on
+/// both sides. kOrders: the original abstraction, one order per group, with the learned prior.
+enum class ActionSpace : std::uint8_t { kScripts, kOrders };
+
 struct PlannerConfig {
   std::string algorithm = "mctscd";
+  ActionSpace actions = ActionSpace::kScripts;  ///< for mctscd and negamax
+  model::PortfolioParams portfolio;  ///< the scripts and the playout's keep probability
+  /// MCTSCD's tree policy; unset: UCB1 over scripts, mctscd.tree_policy (informed) over orders.
+  std::optional<search::TreePolicy> tree_policy;
   search::MctscdParams mctscd;       ///< tree policy, parallel mode... (threads and seed: below)
   search::NegamaxParams negamax;
   int classic_depth = 2;             ///< negamax-classic's fixed depth (1..6; it has no pruning)

@@ -12,9 +12,23 @@
 #include <vector>
 
 #include "staralgo/core/types.h"
+#include "staralgo/model/order.h"
 #include "staralgo/model/upgrades.h"
 
 namespace staralgo::planner {
+
+/// An order the bot knows units are carrying out (its own squads: what it ordered; enemies: a
+/// movement estimate). Committed units are not decision variables: the search lets them finish
+/// (a move arrives at `until`, an attack lasts until `until`) instead of re-planning them, and
+/// it sees enemies in transit as moving, not parked.
+struct OrderObservation {
+  model::Order order = model::Order::kMove;  ///< kMove, kRetreat or kAttack; kIdle: not committed
+  RegionId target = kNoRegion;               ///< Move/Retreat: the destination region, or
+  std::optional<Position> target_position;   ///< its position (used when target == kNoRegion)
+  Frame until = -1;                          ///< expected end (arrival) frame; <= frame: done
+  Frame issued = -1;                         ///< frame it was issued (-1: long enough ago that
+                                             ///< the units have left the fight they were in)
+};
 
 /// One unit (or `count` identical units) as observed.
 struct UnitObservation {
@@ -26,12 +40,14 @@ struct UnitObservation {
   RegionId region = kNoRegion;       ///< where it is, or
   std::optional<Position> position;  ///< its position in px (used when region == kNoRegion)
   Frame last_seen = -1;              ///< enemies: frame last seen (-1: now). Kept as present.
+  std::optional<OrderObservation> order;  ///< what it is doing (own units: overrides the squad's)
 };
 
 /// One of the bot's squads: its own id and its units (types may be mixed).
 struct SquadObservation {
   int id = 0;
   std::vector<UnitObservation> units;
+  std::optional<OrderObservation> order;  ///< the squad's current order, when it has one
 };
 
 /// A snapshot of the game from the planning bot's side.

@@ -67,7 +67,24 @@ struct MctscdParams {
 
 template <class G>
 struct MctscdResult {
+  /// Longest principal line kept: the root mover's further decisions at the root frame.
+  static constexpr int kMaxLine = 32;
   typename G::Move move{};       ///< the root decision (valid when has_move)
+  /// The most visited moves below the chosen child while the root's mover still decides at the
+  /// root's frame (a game that splits one player's decision into several moves, e.g. one per
+  /// squad, gets the rest of the decision here); line[0] == move when line_length > 0.
+  typename G::Move line[kMaxLine]{};
+  int line_length = 0;
+  /// The root's children merged over the trees (first kMaxChildren), for callers that weigh
+  /// the choice themselves (e.g. keep the previous plan unless another is clearly better).
+  static constexpr int kMaxChildren = 32;
+  struct Child {
+    std::uint64_t move_hash = 0;
+    std::uint64_t visits = 0;
+    double mean = 0;  ///< kMax's view
+  };
+  Child children[kMaxChildren];
+  int n_children = 0;
   typename G::Moves root_moves{}; ///< the root's choices, to read `move`
   bool has_move = false;
   double value = 0;              ///< mean value of the chosen child (kMax's view)

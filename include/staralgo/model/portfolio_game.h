@@ -1,0 +1,114 @@
+// PortfolioGame: the abstract StarCraft game with squad scripts as the moves — the shape of
+// search/game.h's DurativeGame concept, like RtsGame, over a smaller and better action space.
+//
+// A decision is one squad's (squad_scripts.h): the ready groups of the mover in one region and
+// movement class choose one of the portfolio's options; the squad holding the most hit points
+// decides first, then the next, until the mover has no ready group left (the first mover is kept
+// meanwhile, so kMax still decides all its squads first at the root). A group remembers the
+// script it follows (Group::script). Playouts are driven by scripts on both sides: a squad keeps
+// its script with probability `keep`, else draws an option uniformly — so the opponent model is a
+// set of plausible opponents (a squad that holds, advances, falls back, gathers...), not a prior
+// learned from one bot's replays. With no script yet (the opponent at the root) it draws.
+//
+// Moves are the option itself (script, fight, goal), so a child is matched by what it means,
+// not by its index. Stateless apart from references; thread-safe, allocation-free.
+#pragma once
+
+#include <cstdint>
+
+#include "staralgo/model/rts_game.h"
+#include "staralgo/model/squad_scripts.h"
+
+namespace staralgo::model {
+
+/// The choices of one squad.
+struct SquadChoices {
+  Player player = Player::kNone;
+  Squad squad;
+  int n = 0;
+  ScriptOption option[kScriptCount];
+  Action actions[kScriptCount * kMaxGroups];  ///< option o, member m at [o * squad.n + m]
+};
+
+/// One squad's pick.
+struct ScriptMove {
+  std::uint8_t pick = 0;  ///< index into SquadChoices::option
+  ScriptOption option;
+  std::uint64_t hash() const noexcept {
+    return (static_cast<std::uint64_t>(option.script) << 40 | static_cast<std::uint64_t>(option.fight) << 32 | option.goal) *
+               0x9E3779B97F4A7C15ull +
+           0x5C417;
+  }
+  friend bool operator==(const ScriptMove& a, const ScriptMove& b) noexcept {
+    return a.option.script == b.option.script && a.option.fight == b.option.fight && a.option.goal == b.option.goal;
+  }
+};
+
+struct PortfolioParams {
+  ScriptParams scripts;
+  double keep = 0.8;  ///< playouts: probability that a ready squad keeps its script
+  /// Plan stability: a squad switches from the script it follows only to an option whose mean
+  /// value is higher by more than this (0: always the search's choice).
+  double stability = 0.02;
+  /// The opponent's scripts at the root come from its observed orders (infer_scripts); false:
+  /// drawn uniformly in the playouts.
+  bool infer_opponent = true;
+  void validate() const;
+};
+
+class PortfolioGame {
+ public:
+  using State = GameState;
+  using Moves = SquadChoices;
+  using Move = ScriptMove;
+
+  /// The model and evaluation must outlive the game.
+  PortfolioGame(const ForwardModel& model, const Evaluation& eval, PortfolioParams params = {});
+
+  const ForwardModel& model() const noexcept { return base_.model(); }
+  const ScriptPortfolio& portfolio() const noexcept { return portfolio_; }
+  const PortfolioParams& params() const noexcept { return params_; }
+
+  Player to_move(const State& s) const noexcept { return base_.to_move(s); }
+  bool terminal(const State& s) const noexcept { return base_.terminal(s); }
+  Frame frame(const State& s) const noexcept { return s.frame(); }
+  void advance(State& s, Frame limit) const noexcept { base_.advance(s, limit); }
+  void moves(const State& s, Player p, Moves& out) const noexcept;
+  std::uint64_t move_count(const Moves& m) const noexcept { return static_cast<std::uint64_t>(m.n); }
+  void decode(const Moves& m, std::uint64_t i, Move& out) const noexcept;
+  void sample_uniform(const Moves& m, Rng& rng, Move& out) const noexcept;
+  /// Keeps the squad's script with probability `keep`, else draws uniformly.
+  void sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept;
+  /// The squad's current script when it is offered, else hold.
+  void most_probable(const State& s, const Moves& m, Move& out) const noexcept;
+  void apply(State& s, const Moves& m, const Move& mv) const noexcept;
+  double value(const State& s) const noexcept { return base_.value(s); }
+  std::uint64_t move_hash(const Move& m) const noexcept { return m.hash(); }
+
+  std::size_t state_bytes(const State& s) const noexcept { return base_.state_bytes(s); }
+  void store_state(const State& s, void* out) const noexcept { base_.store_state(s, out); }
+  void load_state(const void* in, State& s) const noexcept { base_.load_state(in, s); }
+  std::size_t move_bytes(const Move&) const noexcept { return sizeof(Move); }
+  void store_move(const Move& m, void* out) const noexcept { std::memcpy(out, &m, sizeof(Move)); }
+  void load_move(const void* in, Move& m) const noexcept { std::memcpy(&m, in, sizeof(Move)); }
+  std::uint64_t state_hash(const State& s) const noexcept { return base_.state_hash(s); }
+  /// RtsGame's composition key plus which groups are ready and where committed ones go: a
+  /// node's children are one squad's options, so a reused node must have the same squad to move.
+  std::uint64_t state_key(const State& s) const noexcept;
+
+  /// Opponent model at a root: each of `p`'s groups without a script gets the one its observed
+  /// order suggests — a move that brings it nearer the other side's buildings: advance; any
+  /// other move: fall back; otherwise (holding, fighting): hold. The enemy is assumed to go on
+  /// doing what it is seen doing; playouts and the tree may still change it.
+  void infer_scripts(State& s, Player p) const noexcept;
+
+  /// The option of `m` that stands for `script` (-1 when none does).
+  static int option_of(const Moves& m, Script script) noexcept;
+
+ private:
+  RtsGame base_;
+  ScriptPortfolio portfolio_;
+  PortfolioParams params_;
+};
+
+}  // namespace staralgo::model

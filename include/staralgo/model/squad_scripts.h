@@ -1,0 +1,100 @@
+// Squad scripts: a portfolio of hand-written behaviours that a squad can follow, used as the
+// actions of the portfolio search (portfolio_game.h) and as the opponent model of its playouts.
+//
+// A squad, here, is what decides together at one decision point: the ready groups of one player
+// in one region with one movement class (ground or air), whatever their unit types. A script
+// turns the situation into an option: a goal region and whether to fight (Attack in contact) or
+// avoid fighting (Retreat in contact). Each member then takes the concrete action that serves
+// the option: in contact Attack or Retreat; out of contact Idle at the goal, else the legal move
+// to the neighbour nearest the goal by its own movement class.
+//
+// The scripts (docs/algorithms.md says where each comes from):
+//   hold      stay; fight back in contact.
+//   advance   go to the nearest region holding enemies the squad can hurt (attack-nearest).
+//   fall-back go to the nearest region with own buildings and no enemies; retreat in contact.
+//   gather    join the own region holding the largest mobile army; once 70 % of the army is
+//             there, strike the nearest enemy region it beats clearly (as raid).
+//   raid      go to the nearest enemy region the squad (with the friends there) beats clearly.
+//   defend    go to the nearest own base region that enemies are in.
+//   engage    advance if the squad (with the friends there) wins the fight it heads for, else
+//             fall back (the simulate-then-retreat rule, with a Lanchester estimate).
+// Options that give every member the same actions are merged (a squad in contact has at most
+// two: fight or leave); the option keeps the set of scripts it stands for.
+//
+// Immutable, thread-safe, allocation-free: one instance serves every search thread.
+#pragma once
+
+#include <cstdint>
+
+#include "staralgo/model/forward_model.h"
+
+namespace staralgo::model {
+
+enum class Script : std::uint8_t { kNone = 0, kHold, kAdvance, kFallBack, kGather, kRaid, kDefend, kEngage };
+inline constexpr int kScriptCount = 8;  ///< including kNone
+const char* to_string(Script s) noexcept;
+/// Parses a script name (as to_string gives it); kNone when unknown.
+Script script_from_string(const char* name) noexcept;
+/// Every script but kNone.
+inline constexpr std::uint8_t kAllScripts = 0xFE;
+
+/// The ready groups of one player in one region and movement class.
+struct Squad {
+  Player player = Player::kNone;
+  RegionId region = kNoRegion;
+  bool flyer = false;
+  int n = 0;
+  std::int16_t members[kMaxGroups];
+};
+
+/// What a script asks of a squad.
+struct ScriptOption {
+  Script script = Script::kHold;  ///< the first script (in enum order) that gives this option
+  bool fight = true;              ///< in contact: Attack (true) or Retreat (false)
+  RegionId goal = kNoRegion;
+  std::uint8_t scripts = 0;       ///< bit s set: script s gives this option
+  friend bool operator==(const ScriptOption&, const ScriptOption&) = default;
+};
+
+struct ScriptParams {
+  std::uint8_t enabled = kAllScripts;  ///< bit s: script s is offered (hold always is)
+  /// raid: the squad's Lanchester strength must exceed the defenders' by this factor.
+  double raid_margin = 1.5;
+  /// engage: attack when the strength ratio is at least this.
+  double engage_margin = 1.0;
+  void validate() const;
+};
+
+class ScriptPortfolio {
+ public:
+  /// The model must outlive the portfolio.
+  explicit ScriptPortfolio(const ForwardModel& model, ScriptParams params = {});
+
+  const ForwardModel& model() const noexcept { return *model_; }
+  const ScriptParams& params() const noexcept { return params_; }
+
+  /// The ready squad of `p` holding the most hit points (n == 0 when p has no ready group).
+  void next_squad(const GameState& s, Player p, Squad& out) const noexcept;
+  /// The distinct options of squad `q`, hold first; fills `actions[o * q.n + m]` with member
+  /// m's concrete action under option o. Returns the count (>= 1; 0 only for an empty squad).
+  int options(const GameState& s, const Squad& q, ScriptOption* out, Action* actions) const noexcept;
+
+  /// Lanchester-square strength ratio of `ours` against `theirs` (> 1: ours should win); the
+  /// groups are given by index. +inf when theirs cannot fight back, 0 when ours cannot hurt.
+  double strength_ratio(const GameState& s, const std::int16_t* ours, int n_ours, const std::int16_t* theirs,
+                        int n_theirs) const noexcept;
+
+ private:
+  struct Situation;
+  void situation(const GameState& s, Player p, Situation& out) const noexcept;
+  float distance(bool flyer, RegionId a, RegionId b) const noexcept;
+  Action action_for(const GameState& s, const Group& g, const Action* legal, int n_legal, bool fight,
+                    RegionId goal) const noexcept;
+  RegionId goal_of(Script sc, const GameState& s, const Squad& q, const Situation& sit, bool& fight) const noexcept;
+  double ratio_at(const GameState& s, const Squad& q, RegionId r) const noexcept;
+
+  const ForwardModel* model_;
+  ScriptParams params_;
+};
+
+}  // namespace staralgo::model

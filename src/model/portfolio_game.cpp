@@ -1,0 +1,113 @@
+#include "staralgo/model/portfolio_game.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "staralgo/core/error.h"
+
+namespace staralgo::model {
+
+void PortfolioParams::validate() const {
+  scripts.validate();
+  if (!(keep >= 0 && keep <= 1)) throw InvalidArgument(fmt::format("PortfolioParams.keep = {}: must be in [0, 1]", keep));
+  if (!(stability >= 0 && stability <= 2))
+    throw InvalidArgument(fmt::format("PortfolioParams.stability = {}: must be in [0, 2]", stability));
+}
+
+PortfolioGame::PortfolioGame(const ForwardModel& model, const Evaluation& eval, PortfolioParams params)
+    : base_(model, eval), portfolio_(model, params.scripts), params_(params) {
+  params_.validate();
+}
+
+void PortfolioGame::moves(const State& s, Player p, Moves& out) const noexcept {
+  out.player = p;
+  portfolio_.next_squad(s, p, out.squad);
+  out.n = portfolio_.options(s, out.squad, out.option, out.actions);
+}
+
+int PortfolioGame::option_of(const Moves& m, Script script) noexcept {
+  if (script == Script::kNone) return -1;
+  const auto bit = static_cast<std::uint8_t>(1u << static_cast<int>(script));
+  for (int o = 0; o < m.n; ++o)
+    if (m.option[o].scripts & bit) return o;
+  return -1;
+}
+
+void PortfolioGame::decode(const Moves& m, std::uint64_t i, Move& out) const noexcept {
+  out.pick = static_cast<std::uint8_t>(i);
+  out.option = m.option[i];
+}
+
+void PortfolioGame::sample_uniform(const Moves& m, Rng& rng, Move& out) const noexcept {
+  decode(m, m.n > 0 ? rng.below(static_cast<std::uint64_t>(m.n)) : 0, out);
+}
+
+void PortfolioGame::sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept {
+  if (m.squad.n > 0 && rng.uniform() < params_.keep) {
+    const int o = option_of(m, static_cast<Script>(s.group(m.squad.members[0]).script));
+    if (o >= 0) {
+      decode(m, static_cast<std::uint64_t>(o), out);
+      return;
+    }
+  }
+  sample_uniform(m, rng, out);
+}
+
+void PortfolioGame::most_probable(const State& s, const Moves& m, Move& out) const noexcept {
+  const int o = m.squad.n > 0 ? option_of(m, static_cast<Script>(s.group(m.squad.members[0]).script)) : -1;
+  decode(m, static_cast<std::uint64_t>(o >= 0 ? o : 0), out);
+}
+
+void PortfolioGame::apply(State& s, const Moves& m, const Move& mv) const noexcept {
+  if (m.n == 0 || mv.pick >= m.n) return;
+  GroupAction acts[kMaxGroups];
+  const int n = m.squad.n;
+  // The script a squad remembers: its own when this option stands for it, else the option's.
+  const Script current = n > 0 ? static_cast<Script>(s.group(m.squad.members[0]).script) : Script::kNone;
+  const ScriptOption& o = m.option[mv.pick];
+  const Script keep = current != Script::kNone && (o.scripts & (1u << static_cast<int>(current))) ? current : o.script;
+  for (int k = 0; k < n; ++k) {
+    acts[k] = {m.squad.members[k], m.actions[mv.pick * n + k]};
+    s.group(m.squad.members[k]).script = static_cast<std::uint8_t>(keep);
+  }
+  const Player first = s.first_mover();
+  model().apply(s, m.player, {acts, static_cast<std::size_t>(n)});
+  // One squad at a time: the mover keeps the move while it has ready groups; the first mover
+  // flips (in ForwardModel::apply) only with its last squad.
+  if (s.has_ready(m.player)) s.set_first_mover(first);
+}
+
+void PortfolioGame::infer_scripts(State& s, Player p) const noexcept {
+  const RegionGraph& graph = model().graph();
+  auto to_buildings = [&](const Group& g, RegionId from) {
+    float best = kUnreachable;
+    for (const Group& b : s.groups())
+      if (b.player != p && b.is_building()) best = std::min(best, g.is_flyer() ? graph.air_distance(from, b.region) : graph.ground_distance(from, b.region));
+    return best;
+  };
+  for (Group& g : s.groups()) {
+    if (g.player != p || g.is_building() || g.script != 0) continue;
+    Script sc = Script::kHold;
+    if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.end > s.frame() && g.target != g.region)
+      sc = to_buildings(g, g.target) < to_buildings(g, g.region) ? Script::kAdvance : Script::kFallBack;
+    g.script = static_cast<std::uint8_t>(sc);
+  }
+}
+
+std::uint64_t PortfolioGame::state_key(const State& s) const noexcept {
+  std::uint64_t k = base_.state_key(s);
+  for (const Group& g : s.groups()) {
+    const bool ready = !g.is_building() && g.end <= s.frame();
+    std::uint64_t h = (static_cast<std::uint64_t>(ready) << 40) ^
+                      (ready ? 0 : (static_cast<std::uint64_t>(g.order) << 32 | static_cast<std::uint64_t>(g.target) << 8)) ^
+                      (static_cast<std::uint64_t>(g.region) << 16) ^ (static_cast<std::uint64_t>(g.type) << 48) ^
+                      static_cast<std::uint64_t>(g.player);
+    h *= 0xC2B2AE3D27D4EB4Full;
+    h ^= h >> 29;
+    k += h;
+  }
+  return k;
+}
+
+}  // namespace staralgo::model

@@ -1,0 +1,294 @@
+#include "staralgo/model/squad_scripts.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "staralgo/core/error.h"
+
+namespace staralgo::model {
+
+namespace {
+
+constexpr const char* kScriptNames[kScriptCount] = {"none", "hold", "advance", "fall-back", "gather", "raid", "defend", "engage"};
+
+bool moving(const Group& g) noexcept { return g.order == Order::kMove || g.order == Order::kRetreat; }
+
+}  // namespace
+
+const char* to_string(Script s) noexcept {
+  const int i = static_cast<int>(s);
+  return i >= 0 && i < kScriptCount ? kScriptNames[i] : "?";
+}
+
+Script script_from_string(const char* name) noexcept {
+  for (int i = 1; i < kScriptCount; ++i)
+    if (std::strcmp(name, kScriptNames[i]) == 0) return static_cast<Script>(i);
+  return Script::kNone;
+}
+
+void ScriptParams::validate() const {
+  if (!(raid_margin > 0 && raid_margin < 1e6))
+    throw InvalidArgument(fmt::format("ScriptParams.raid_margin = {}: must be in (0, 1e6)", raid_margin));
+  if (!(engage_margin > 0 && engage_margin < 1e6))
+    throw InvalidArgument(fmt::format("ScriptParams.engage_margin = {}: must be in (0, 1e6)", engage_margin));
+}
+
+ScriptPortfolio::ScriptPortfolio(const ForwardModel& model, ScriptParams params) : model_(&model), params_(params) {
+  params_.validate();
+  params_.enabled |= 1u << static_cast<int>(Script::kHold);
+  params_.enabled &= kAllScripts;
+}
+
+// Occupancy of the regions that hold any group, from `p`'s side: a short list instead of a
+// per-region table, so building it costs O(groups), not O(regions).
+struct ScriptPortfolio::Situation {
+  static constexpr std::uint8_t kOwnBuilding = 1, kEnemy = 2, kOwnMobile = 4;
+  int n = 0;
+  RegionId region[kMaxGroups];
+  std::uint8_t flags[kMaxGroups];
+  float own_pool[kMaxGroups];  ///< own mobile hit points there (points)
+};
+
+void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) const noexcept {
+  out.n = 0;
+  for (const Group& g : s.groups()) {
+    if (g.count == 0) continue;
+    int k = 0;
+    while (k < out.n && out.region[k] != g.region) ++k;
+    if (k == out.n) {
+      out.region[k] = g.region;
+      out.flags[k] = 0;
+      out.own_pool[k] = 0;
+      ++out.n;
+    }
+    if (g.player != p) {
+      out.flags[k] |= Situation::kEnemy;
+    } else if (g.is_building()) {
+      out.flags[k] |= Situation::kOwnBuilding;
+    } else {
+      out.flags[k] |= Situation::kOwnMobile;
+      out.own_pool[k] += static_cast<float>(hp_to_points(g.hp)) * g.count;
+    }
+  }
+}
+
+float ScriptPortfolio::distance(bool flyer, RegionId a, RegionId b) const noexcept {
+  return flyer ? model_->graph().air_distance(a, b) : model_->graph().ground_distance(a, b);
+}
+
+void ScriptPortfolio::next_squad(const GameState& s, Player p, Squad& out) const noexcept {
+  out.player = p;
+  out.n = 0;
+  // Clusters of ready groups by (region, flyer); the one with the most hit points decides first.
+  RegionId region[kMaxGroups];
+  bool flyer[kMaxGroups];
+  double pool[kMaxGroups];
+  int nc = 0, best = -1;
+  const Frame now = s.frame();
+  for (const Group& g : s.groups()) {
+    if (g.player != p || g.is_building() || g.end > now || g.count == 0) continue;
+    int k = 0;
+    while (k < nc && !(region[k] == g.region && flyer[k] == g.is_flyer())) ++k;
+    if (k == nc) region[nc] = g.region, flyer[nc] = g.is_flyer(), pool[nc++] = 0;
+    pool[k] += hp_to_points(g.hp) * g.count;
+  }
+  for (int k = 0; k < nc; ++k)
+    if (best < 0 || pool[k] > pool[best]) best = k;
+  if (best < 0) return;
+  out.region = region[best];
+  out.flyer = flyer[best];
+  for (int i = 0; i < s.size(); ++i) {
+    const Group& g = s.group(i);
+    if (g.player == p && !g.is_building() && g.end <= now && g.count > 0 && g.region == out.region && g.is_flyer() == out.flyer)
+      out.members[out.n++] = static_cast<std::int16_t>(i);
+  }
+}
+
+double ScriptPortfolio::strength_ratio(const GameState& s, const std::int16_t* ours, int n_ours, const std::int16_t* theirs,
+                                       int n_theirs) const noexcept {
+  // Lanchester's square law: a side's fighting strength is (summed damage rate) x (summed hit
+  // points); each unit's damage rate is its mean over the enemy's units.
+  const DamageTable& dt = model_->damage();
+  auto side = [&](const std::int16_t* a, int na, const std::int16_t* b, int nb, double& attack, double& hp) {
+    double targets = 0;
+    for (int j = 0; j < nb; ++j) targets += s.group(b[j]).count;
+    attack = hp = 0;
+    for (int i = 0; i < na; ++i) {
+      const Group& ga = s.group(a[i]);
+      double rate = 0;
+      for (int j = 0; j < nb; ++j) {
+        const Group& gb = s.group(b[j]);
+        rate += static_cast<double>(dt.dpf(ga.player, ga.type, gb.type)) * gb.count;
+      }
+      if (targets > 0) attack += ga.count * rate / targets;
+      hp += ga.count * hp_to_points(ga.hp);
+    }
+  };
+  double ao, ho, at, ht;
+  side(ours, n_ours, theirs, n_theirs, ao, ho);
+  side(theirs, n_theirs, ours, n_ours, at, ht);
+  const double mine = ao * ho, yours = at * ht;
+  if (mine <= 0) return 0.0;
+  if (yours <= 0) return std::numeric_limits<double>::infinity();
+  return mine / yours;
+}
+
+double ScriptPortfolio::ratio_at(const GameState& s, const Squad& q, RegionId r) const noexcept {
+  std::int16_t ours[kMaxGroups], theirs[kMaxGroups];
+  int no = 0, nt = 0;
+  for (int m = 0; m < q.n; ++m) ours[no++] = q.members[m];
+  for (int i = 0; i < s.size(); ++i) {
+    const Group& g = s.group(i);
+    if (g.region != r || g.count == 0) continue;
+    if (g.player != q.player) {
+      theirs[nt++] = static_cast<std::int16_t>(i);
+    } else if (!moving(g)) {
+      bool member = false;
+      for (int m = 0; m < q.n && !member; ++m) member = q.members[m] == i;
+      if (!member) ours[no++] = static_cast<std::int16_t>(i);
+    }
+  }
+  if (nt == 0) return std::numeric_limits<double>::infinity();
+  return strength_ratio(s, ours, no, theirs, nt);
+}
+
+RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q, const Situation& sit, bool& fight) const noexcept {
+  fight = true;
+  auto nearest = [&](auto&& accept) {
+    RegionId best = kNoRegion;
+    float best_d = kUnreachable;
+    for (int k = 0; k < sit.n; ++k) {
+      if (!accept(k)) continue;
+      const float d = distance(q.flyer, q.region, sit.region[k]);
+      if (d < best_d || (d == best_d && best != kNoRegion && sit.region[k] < best)) best_d = d, best = sit.region[k];
+    }
+    return best;
+  };
+  auto hurtable = [&](int k) {
+    if (!(sit.flags[k] & Situation::kEnemy)) return false;
+    for (const Group& e : s.groups()) {
+      if (e.region != sit.region[k] || e.player == q.player) continue;
+      for (int m = 0; m < q.n; ++m) {
+        const Group& g = s.group(q.members[m]);
+        if (model_->damage().dpf(g.player, g.type, e.type) > 0) return true;
+      }
+    }
+    return false;
+  };
+  auto fall_back = [&] {
+    RegionId r = nearest([&](int k) { return sit.region[k] != q.region && (sit.flags[k] & Situation::kOwnBuilding) && !(sit.flags[k] & Situation::kEnemy); });
+    if (r == kNoRegion)
+      r = nearest([&](int k) { return sit.region[k] != q.region && (sit.flags[k] & Situation::kOwnMobile) && !(sit.flags[k] & Situation::kEnemy); });
+    return r == kNoRegion ? q.region : r;
+  };
+  switch (sc) {
+    case Script::kNone:
+    case Script::kHold:
+      return q.region;
+    case Script::kAdvance:
+      return nearest(hurtable);
+    case Script::kFallBack:
+      fight = false;
+      return fall_back();
+    case Script::kGather: {
+      // Join the largest army; once most of the army is together, strike with it as raid does.
+      int best = -1;
+      double total = 0;
+      for (int k = 0; k < sit.n; ++k) {
+        total += sit.own_pool[k];
+        if ((sit.flags[k] & Situation::kOwnMobile) && !(sit.flags[k] & Situation::kEnemy) &&
+            distance(q.flyer, q.region, sit.region[k]) < kUnreachable && (best < 0 || sit.own_pool[k] > sit.own_pool[best]))
+          best = k;
+      }
+      if (best < 0) return q.region;
+      if (sit.region[best] != q.region || sit.own_pool[best] < 0.7 * total) return sit.region[best];
+      const RegionId strike = nearest([&](int k) { return hurtable(k) && ratio_at(s, q, sit.region[k]) >= params_.raid_margin; });
+      return strike == kNoRegion ? q.region : strike;
+    }
+    case Script::kRaid:
+      return nearest([&](int k) { return hurtable(k) && ratio_at(s, q, sit.region[k]) >= params_.raid_margin; });
+    case Script::kDefend:
+      return nearest([&](int k) { return (sit.flags[k] & Situation::kOwnBuilding) && (sit.flags[k] & Situation::kEnemy); });
+    case Script::kEngage: {
+      const RegionId target = nearest(hurtable);
+      if (target == kNoRegion) return kNoRegion;
+      if (ratio_at(s, q, target) >= params_.engage_margin) return target;
+      fight = false;
+      return fall_back();
+    }
+  }
+  return kNoRegion;
+}
+
+Action ScriptPortfolio::action_for(const GameState&, const Group& g, const Action* legal, int n_legal, bool fight,
+                                   RegionId goal) const noexcept {
+  bool contact = false;
+  for (int a = 0; a < n_legal; ++a) contact |= legal[a].order == Order::kAttack || legal[a].order == Order::kRetreat;
+  if (contact) {
+    const Order want = fight ? Order::kAttack : Order::kRetreat;
+    for (int a = 0; a < n_legal; ++a)
+      if (legal[a].order == want) return legal[a];
+    return legal[0];
+  }
+  Action idle = legal[0];
+  for (int a = 0; a < n_legal; ++a)
+    if (legal[a].order == Order::kIdle) idle = legal[a];
+  if (goal == kNoRegion || goal == g.region) return idle;
+  const Action* best = nullptr;
+  float best_d = distance(g.is_flyer(), g.region, goal);
+  for (int a = 0; a < n_legal; ++a) {
+    if (legal[a].order != Order::kMove) continue;
+    const float d = distance(g.is_flyer(), legal[a].target, goal);
+    if (d < best_d) best_d = d, best = &legal[a];
+  }
+  return best ? *best : idle;
+}
+
+int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* out, Action* actions) const noexcept {
+  if (q.n == 0) return 0;
+  Situation sit;
+  situation(s, q.player, sit);
+  // Legal actions of the first members, kept for every option (the rest are recomputed).
+  constexpr int kKept = 16;
+  Action legal[kKept][kMaxActionsPerGroup];
+  int n_legal[kKept];
+  for (int m = 0; m < q.n && m < kKept; ++m) n_legal[m] = model_->legal_actions(s, q.members[m], legal[m]);
+  int n = 0;
+  for (int sc = 1; sc < kScriptCount; ++sc) {
+    if (!(params_.enabled & (1u << sc))) continue;
+    bool fight = true;
+    const RegionId goal = goal_of(static_cast<Script>(sc), s, q, sit, fight);
+    if (goal == kNoRegion) continue;
+    Action* mine = actions + n * q.n;
+    for (int m = 0; m < q.n; ++m) {
+      if (m < kKept) {
+        mine[m] = action_for(s, s.group(q.members[m]), legal[m], n_legal[m], fight, goal);
+      } else {
+        Action buf[kMaxActionsPerGroup];
+        const int k = model_->legal_actions(s, q.members[m], buf);
+        mine[m] = action_for(s, s.group(q.members[m]), buf, k, fight, goal);
+      }
+    }
+    // The same actions as an earlier option: that option stands for this script too.
+    int same = -1;
+    for (int o = 0; o < n && same < 0; ++o) {
+      const Action* theirs = actions + o * q.n;
+      bool eq = true;
+      for (int m = 0; m < q.n && eq; ++m) eq = theirs[m] == mine[m];
+      if (eq) same = o;
+    }
+    if (same >= 0) {
+      out[same].scripts |= static_cast<std::uint8_t>(1u << sc);
+      continue;
+    }
+    out[n] = ScriptOption{static_cast<Script>(sc), fight, goal, static_cast<std::uint8_t>(1u << sc)};
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace staralgo::model

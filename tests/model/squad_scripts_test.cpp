@@ -1,0 +1,229 @@
+// Squad scripts, the portfolio game, convoys and fights advanced in steps: what the portfolio
+// search stands on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/model_fixture.h"
+#include "staralgo/core/rng.h"
+#include "staralgo/model/evaluation.h"
+#include "staralgo/model/portfolio_game.h"
+#include "staralgo/model/squad_scripts.h"
+
+namespace staralgo::model {
+namespace {
+
+using test::ModelFixture;
+
+UnitTypeId id(const char* name) { return UnitCatalog::standard().by_name(name).id; }
+
+TEST(SquadScripts, NamesRoundTrip) {
+  for (int s = 1; s < kScriptCount; ++s) EXPECT_EQ(script_from_string(to_string(static_cast<Script>(s))), static_cast<Script>(s));
+  EXPECT_EQ(script_from_string("charge"), Script::kNone);
+}
+
+TEST(SquadScripts, SquadIsTheLargestReadyClusterOfOneRegionAndClass) {
+  ModelFixture f;
+  ScriptPortfolio p(*f.fm);
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Marine", 4, 1);
+  f.add(s, Player::kMax, "Terran_Marine", 12, 2);
+  f.add(s, Player::kMax, "Terran_Medic", 3, 2);
+  f.add(s, Player::kMax, "Terran_Wraith", 2, 2);
+  f.add(s, Player::kMin, "Zerg_Zergling", 6, 15);
+  f.fm->normalize_root(s);
+  Squad q;
+  p.next_squad(s, Player::kMax, q);
+  ASSERT_EQ(q.n, 2);  // marines and medics in region 2; the wraiths fly: a squad of their own
+  EXPECT_EQ(q.region, 2);
+  EXPECT_FALSE(q.flyer);
+}
+
+TEST(SquadScripts, HoldComesFirstAndAdvanceHeadsForTheEnemy) {
+  ModelFixture f;
+  ScriptPortfolio p(*f.fm);
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+  f.add(s, Player::kMax, "Terran_Marine", 12, 5);
+  f.add(s, Player::kMin, "Zerg_Zergling", 6, 15);
+  f.fm->normalize_root(s);
+  Squad q;
+  p.next_squad(s, Player::kMax, q);
+  ScriptOption opts[kScriptCount];
+  Action acts[kScriptCount * kMaxGroups];
+  const int n = p.options(s, q, opts, acts);
+  ASSERT_GE(n, 3);
+  EXPECT_EQ(opts[0].script, Script::kHold);
+  EXPECT_EQ(acts[0].order, Order::kIdle);
+  int advance = -1, back = -1;
+  for (int o = 0; o < n; ++o) {
+    if (opts[o].scripts & (1u << static_cast<int>(Script::kAdvance))) advance = o;
+    if (opts[o].scripts & (1u << static_cast<int>(Script::kFallBack))) back = o;
+  }
+  ASSERT_GE(advance, 0);
+  ASSERT_GE(back, 0);
+  EXPECT_EQ(opts[advance].goal, 15);
+  ASSERT_EQ(acts[advance * q.n].order, Order::kMove);
+  const auto& g = f.graph;
+  EXPECT_LT(g.ground_distance(acts[advance * q.n].target, 15), g.ground_distance(5, 15));
+  EXPECT_EQ(opts[back].goal, 0);
+  EXPECT_FALSE(opts[back].fight);
+  // Options are distinct in what the members do.
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) EXPECT_FALSE(acts[a * q.n] == acts[b * q.n]);
+}
+
+TEST(SquadScripts, InContactASquadCanOnlyFightOrLeave) {
+  ModelFixture f;
+  ScriptPortfolio p(*f.fm);
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+  f.add(s, Player::kMax, "Terran_Marine", 8, 5);
+  f.add(s, Player::kMin, "Zerg_Zergling", 10, 5);
+  f.fm->normalize_root(s);
+  Squad q;
+  p.next_squad(s, Player::kMax, q);
+  ScriptOption opts[kScriptCount];
+  Action acts[kScriptCount * kMaxGroups];
+  const int n = p.options(s, q, opts, acts);
+  ASSERT_EQ(n, 2);
+  EXPECT_EQ(acts[0].order, Order::kAttack);
+  EXPECT_EQ(acts[1].order, Order::kRetreat);
+}
+
+TEST(SquadScripts, StrengthRatioFavoursTheLargerArmy) {
+  ModelFixture f;
+  ScriptPortfolio p(*f.fm);
+  GameState s;
+  f.add(s, Player::kMax, "Protoss_Zealot", 12, 5);
+  f.add(s, Player::kMin, "Protoss_Zealot", 6, 5);
+  const std::int16_t a[] = {0}, b[] = {1};
+  EXPECT_NEAR(p.strength_ratio(s, a, 1, b, 1), 4.0, 1e-6);  // square law: twice the army, four times the strength
+  EXPECT_NEAR(p.strength_ratio(s, b, 1, a, 1), 0.25, 1e-6);
+}
+
+TEST(PortfolioGame, KMaxDecidesAllItsSquadsFirstAtTheRoot) {
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  PortfolioGame game(*f.fm, eval);
+  GameState s = f.typical();
+  ASSERT_EQ(game.to_move(s), Player::kMax);
+  SquadChoices ch;
+  ScriptMove mv;
+  int squads = 0;
+  const Frame root = s.frame();
+  while (game.to_move(s) == Player::kMax && s.frame() == root) {
+    game.moves(s, Player::kMax, ch);
+    ASSERT_GE(ch.n, 1);
+    game.decode(ch, 0, mv);
+    game.apply(s, ch, mv);
+    ++squads;
+    ASSERT_LT(squads, 20);
+  }
+  EXPECT_EQ(squads, 5);  // marines+medics, tanks, vultures, goliaths, wraiths: one region or class each
+  EXPECT_FALSE(s.has_ready(Player::kMax));
+  EXPECT_EQ(game.to_move(s), Player::kMin);  // then the opponent answers at the same frame
+}
+
+TEST(PortfolioGame, PlayoutsKeepScriptsAndInferTheOpponent) {
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  PortfolioParams pp;
+  pp.keep = 1.0;
+  PortfolioGame game(*f.fm, eval, pp);
+  GameState s = f.typical();
+  game.infer_scripts(s, Player::kMin);
+  for (const Group& g : s.groups())
+    if (g.player == Player::kMin && !g.is_building()) {
+      EXPECT_EQ(static_cast<Script>(g.script), Script::kHold);  // idle enemies are taken to hold
+    }
+  SquadChoices ch;
+  ScriptMove mv;
+  Rng rng(3, 0);
+  // A squad following advance keeps it under keep = 1.
+  game.moves(s, Player::kMax, ch);
+  const int adv = PortfolioGame::option_of(ch, Script::kAdvance);
+  ASSERT_GE(adv, 0);
+  for (int m = 0; m < ch.squad.n; ++m) s.group(ch.squad.members[m]).script = static_cast<std::uint8_t>(Script::kAdvance);
+  for (int k = 0; k < 20; ++k) {
+    game.sample_policy(s, ch, rng, mv);
+    EXPECT_EQ(mv.pick, adv);
+  }
+}
+
+TEST(Convoy, GroupsSentTogetherArriveTogether) {
+  for (bool convoy : {true, false}) {
+    ModelParams mp;
+    mp.convoy = convoy;
+    ModelFixture f(mp);
+    GameState s;
+    f.add(s, Player::kMax, "Protoss_Zealot", 6, 5);
+    f.add(s, Player::kMax, "Protoss_Dragoon", 4, 5);
+    f.add(s, Player::kMin, "Protoss_Nexus", 1, 15);
+    f.fm->normalize_root(s);
+    const Frame now = s.frame();
+    const Frame zealot = f.fm->travel_frames(s.group(0), 6), dragoon = f.fm->travel_frames(s.group(1), 6);
+    ASSERT_NE(zealot, dragoon);
+    const GroupAction acts[] = {{0, {Order::kMove, 6}}, {1, {Order::kMove, 6}}};
+    f.fm->apply(s, Player::kMax, acts);
+    if (convoy) {
+      EXPECT_EQ(s.group(0).end, now + std::max(zealot, dragoon));
+      EXPECT_EQ(s.group(1).end, now + std::max(zealot, dragoon));
+    } else {
+      EXPECT_EQ(s.group(0).end, now + zealot);
+      EXPECT_EQ(s.group(1).end, now + dragoon);
+    }
+  }
+}
+
+// A fight advanced in steps of any size ends as it does when advanced at once: the approach
+// delay a group has served is kept from one step to the next (melee units facing a longer
+// range used to restart it every step and never fire).
+TEST(SteppedFights, HaveTheWinnerOfTheFightAdvancedAtOnce) {
+  ModelFixture f;
+  const char* kinds[] = {"Protoss_Zealot", "Protoss_Dragoon", "Zerg_Zergling", "Zerg_Hydralisk", "Terran_Marine",
+                         "Terran_Firebat", "Terran_Vulture", "Zerg_Sunken_Colony"};
+  Rng rng(11, 0);
+  for (int trial = 0; trial < 60; ++trial) {
+    GameState s;
+    s.set_frame(1000);
+    for (Player p : {Player::kMax, Player::kMin}) {
+      const int groups = 1;  // one group a side: counts rounded per step make mixed fights drift (see the note)
+      for (int k = 0; k < groups; ++k) {
+        const char* t = kinds[rng.below(p == Player::kMax ? 7 : 8)];
+        f.add(s, p, t, 1 + static_cast<int>(rng.below(12)), 5);
+      }
+    }
+    f.fm->normalize_root(s);
+    for (Group& g : s.groups())
+      if (!g.is_building()) g.order = Order::kIdle, g.end = kFrameNever / 2;  // nobody decides: the fight runs
+    const Frame step = 1 + static_cast<Frame>(rng.below(30));
+    GameState once = s, stepped = s;
+    const Frame limit = s.frame() + 1500;
+    f.fm->advance(once, limit);
+    while (stepped.frame() < limit && !f.fm->terminal(stepped)) f.fm->advance(stepped, std::min(limit, stepped.frame() + step));
+    auto units = [](const GameState& st, Player p) { return st.unit_count(p); };
+    const int a0 = units(once, Player::kMax), b0 = units(once, Player::kMin);
+    const int a1 = units(stepped, Player::kMax), b1 = units(stepped, Player::kMin);
+    // The same winner (before served delays, melee facing range lost in small steps). Survivor
+    // counts still drift by a few units: each step rounds counts and re-averages hit points.
+    EXPECT_EQ(a0 > 0, a1 > 0) << "trial " << trial << " step " << step;
+    EXPECT_EQ(b0 > 0, b1 > 0) << "trial " << trial << " step " << step;
+  }
+}
+
+TEST(SteppedFights, TenZealotsBeatSixDragoonsInOneFrameSteps) {
+  ModelFixture f;
+  GameState s;
+  s.set_frame(1000);
+  f.add(s, Player::kMax, "Protoss_Zealot", 10, 5);
+  f.add(s, Player::kMin, "Protoss_Dragoon", 6, 5);
+  f.fm->normalize_root(s);
+  for (Group& g : s.groups()) g.order = Order::kIdle, g.end = kFrameNever / 2;
+  for (int k = 0; k < 2000 && !f.fm->terminal(s); ++k) f.fm->advance(s, s.frame() + 1);
+  EXPECT_EQ(s.unit_count(Player::kMin), 0);
+  EXPECT_GE(s.unit_count(Player::kMax), 5);
+}
+
+}  // namespace
+}  // namespace staralgo::model
