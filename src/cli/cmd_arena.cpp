@@ -25,8 +25,9 @@ struct ArenaOptions {
   int games = 10, threads = 0, jobs = 1, interval = 24;
   double budget_ms = 5, budget_b_ms = -1, combat_noise = 0, travel_noise = 0;
   std::uint64_t iterations = 0;
+  long long iterations_b = -1;
   long long seed = 1;
-  bool json = false, quiet = false, no_orders = false, no_convoy = false;
+  bool json = false, quiet = false, no_orders = false, no_convoy = false, no_production = false;
 };
 
 model::CombatModelKind parse_combat(const std::string& s) {
@@ -61,6 +62,7 @@ int run_arena(const ArenaOptions& o) {
   cfg.budget_ms = o.budget_ms;
   cfg.budget_b_ms = o.budget_b_ms;
   cfg.iterations = o.iterations;
+  cfg.iterations_b = o.iterations_b;
   cfg.decision_interval = o.interval;
   cfg.combat_noise = o.combat_noise;
   cfg.travel_noise = o.travel_noise;
@@ -68,6 +70,7 @@ int run_arena(const ArenaOptions& o) {
   if (!o.world_combat.empty()) cfg.world.combat = parse_combat(o.world_combat);
   cfg.trace = !o.trace.empty();
   cfg.observe_orders = !o.no_orders;
+  cfg.observe_production = !o.no_production;
   cfg.world.convoy = !o.no_convoy;
 
   const std::int64_t t0 = now_ns();
@@ -155,6 +158,7 @@ Command register_arena(CLI::App& app) {
   sub->add_option("--budget-ms", o->budget_ms, "Budget per planner call in ms (0: iteration caps only)");
   sub->add_option("--budget-ms-b", o->budget_b_ms, "Player B's budget when it differs from A's");
   sub->add_option("--iterations", o->iterations, "Iteration/node cap per call");
+  sub->add_option("--iterations-b", o->iterations_b, "Player B's iteration cap when it differs from A's");
   sub->add_option("--threads", o->threads, "Search workers of both planners");
   sub->add_option("--seed", o->seed, "Base seed");
   sub->add_option("--interval", o->interval, "Frames between planner calls");
@@ -165,6 +169,7 @@ Command register_arena(CLI::App& app) {
   sub->add_option("--log", o->log, "Write one JSON line per game here");
   sub->add_option("--trace", o->trace, "Write every decision of every game here (text)");
   sub->add_flag("--no-orders", o->no_orders, "Snapshots without the orders under way (every squad looks idle)");
+  sub->add_flag("--no-production", o->no_production, "Snapshots without the production schedules");
   sub->add_flag("--no-convoy", o->no_convoy, "The world moves each group at its own speed (no convoys)");
   sub->add_flag("--quiet", o->quiet, "No progress line");
   sub->add_flag("--json", o->json, "Print JSON");

@@ -68,7 +68,12 @@ int run_plan(const PlanOptions& o) {
                      {"target_region", so.target_region == kNoRegion ? -1 : so.target_region},
                      {"target_position", {so.target_position.x, so.target_position.y}},
                      {"via", {so.via.x, so.via.y}},
-                     {"expected_arrival", so.expected_arrival}});
+                     {"expected_arrival", so.expected_arrival},
+                     {"script", so.script}});
+    auto& opts = j["options"] = nlohmann::ordered_json::array();
+    for (const auto& po : plan.options)
+      opts.push_back({{"script", po.script}, {"goal", po.goal == kNoRegion ? -1 : po.goal}, {"fight", po.fight},
+                      {"visits", po.visits}, {"mean", po.mean}, {"chosen", po.chosen}});
     j["value"] = plan.value;
     j["groups"] = plan.groups;
     j["ignored_units"] = plan.ignored_units;
@@ -83,6 +88,9 @@ int run_plan(const PlanOptions& o) {
   fmt::print("{} on {} ({} regions), scenario '{}', side {}: {}, budget {} ms{}\n", plan.algorithm, map.graph.map_name(),
              map.graph.size(), sc.name, o.side, sc.sides[o.side].name.empty() ? "own" : sc.sides[o.side].name, o.budget_ms,
              o.iterations ? fmt::format(", at most {} iterations", o.iterations) : "");
+  for (const auto& po : plan.options)
+    fmt::print("  option {:<10} goal {:>3} {:<7} visits {:>6}  mean {:+.3f}{}\n", po.script, po.goal == kNoRegion ? -1 : po.goal,
+               po.fight ? "fight" : "retreat", po.visits, po.mean, po.chosen ? "  <- chosen" : "");
   for (std::size_t i = 0; i < plan.orders.size(); ++i) {
     const auto& so = plan.orders[i];
     std::string what;

@@ -17,10 +17,22 @@ void ModelParams::validate() const {
 }
 
 ForwardModel::ForwardModel(const UnitCatalog& catalog, const RegionGraph& graph,
-                           const std::array<Upgrades, 2>& upgrades, ModelParams params)
-    : catalog_(&catalog), graph_(&graph), params_(params), damage_(catalog, upgrades, params.damage) {
+                           const std::array<Upgrades, 2>& upgrades, ModelParams params, std::vector<Reinforcement> production)
+    : catalog_(&catalog), graph_(&graph), params_(params), damage_(catalog, upgrades, params.damage), production_(std::move(production)) {
   params_.validate();
   if (graph.size() == 0) throw InvalidArgument("the region graph has no regions");
+  if (production_.size() > static_cast<std::size_t>(kMaxReinforcements))
+    throw InvalidArgument(fmt::format("{} production entries: at most {}", production_.size(), kMaxReinforcements));
+  for (std::size_t i = 0; i < production_.size(); ++i) {
+    const Reinforcement& r = production_[i];
+    if (!catalog.contains(r.type) || catalog.type(r.type).is_building || !catalog.type(r.type).is_plannable)
+      throw InvalidArgument(fmt::format("production[{}]: unit type {} is not a plannable mobile unit", i, r.type));
+    if (r.region >= graph.size()) throw InvalidArgument(fmt::format("production[{}]: region {} is out of range", i, r.region));
+    if (r.count < 1 || r.count > 1000) throw InvalidArgument(fmt::format("production[{}]: count {} is outside 1..1000", i, r.count));
+    if (r.every < 24 || r.every > 24 * 3600) throw InvalidArgument(fmt::format("production[{}]: every {} is outside 24..86400 frames", i, r.every));
+    if (r.start < 0 || r.start > kFrameNever / 4) throw InvalidArgument(fmt::format("production[{}]: start {} is out of range", i, r.start));
+    if (r.player != Player::kMax && r.player != Player::kMin) throw InvalidArgument(fmt::format("production[{}]: no player", i));
+  }
   combat_ = CombatModel::create(params_.combat, params_.combat_params);
 }
 
@@ -175,6 +187,26 @@ void ForwardModel::write_back(GameState& s, const CombatInput& in) const noexcep
     }
 }
 
+Frame ForwardModel::next_spawn(Frame now) const noexcept {
+  Frame best = kFrameNever;
+  for (const Reinforcement& r : production_) {
+    const Frame f = now < r.start ? r.start : r.start + ((now - r.start) / r.every + 1) * r.every;
+    best = std::min(best, f);
+  }
+  return best;
+}
+
+bool ForwardModel::spawn(GameState& s, Frame f) const noexcept {
+  bool added = false;
+  for (const Reinforcement& r : production_) {
+    if (f < r.start || (f - r.start) % r.every != 0) continue;
+    bool has_building = false;
+    for (const Group& g : s.groups()) has_building |= g.player == r.player && g.is_building();
+    if (has_building && s.add(make_group(r.player, r.type, r.count, r.region, f))) added = true;
+  }
+  return added;
+}
+
 void ForwardModel::served_delays(const GameState& s, CombatInput& in) noexcept {
   for (int side = 0; side < 2; ++side)
     for (int k = 0; k < in.n[side]; ++k) {
@@ -304,6 +336,7 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
         next = std::min(next, g.start + params_.disengage_frames);
     }
     if (ready || !any[0] || !any[1] || (!mobile[0] && !mobile[1])) return;
+    if (!production_.empty()) next = std::min(next, next_spawn(now));
     if (next <= now) next = now + 1;
     const bool capped = next > limit;
     if (capped) next = std::max(limit, now);
@@ -343,9 +376,9 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
     s.set_frame(next);
     if (capped) return;
 
-    // Completed orders.
+    // Completed orders, and units produced now (they are ready: a decision point).
     int nd = 0;
-    bool completed = false;
+    bool completed = !production_.empty() && spawn(s, next);
     for (Group& g : s.groups()) {
       if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.start + params_.disengage_frames == next &&
           std::find(regions, regions + nd, g.region) == regions + nd)

@@ -11,8 +11,8 @@ namespace staralgo::model {
 void PortfolioParams::validate() const {
   scripts.validate();
   if (!(keep >= 0 && keep <= 1)) throw InvalidArgument(fmt::format("PortfolioParams.keep = {}: must be in [0, 1]", keep));
-  if (!(stability >= 0 && stability <= 2))
-    throw InvalidArgument(fmt::format("PortfolioParams.stability = {}: must be in [0, 2]", stability));
+  if (!(stability >= 0 && stability <= 10))
+    throw InvalidArgument(fmt::format("PortfolioParams.stability = {}: must be in [0, 10]", stability));
 }
 
 PortfolioGame::PortfolioGame(const ForwardModel& model, const Evaluation& eval, PortfolioParams params)

@@ -24,7 +24,8 @@ void ArenaConfig::validate() const {
   if (!(budget_ms >= 0 && budget_ms <= 60000)) bad("budget_ms", budget_ms, "must be in [0, 60000]");
   if (budget_ms == 0 && iterations == 0) bad("budget_ms", budget_ms, "0 needs an iteration cap");
   if (!(budget_b_ms < 0 || budget_b_ms <= 60000)) bad("budget_b_ms", budget_b_ms, "must be < 0 (same as A) or in [0, 60000]");
-  if (budget_b_ms == 0 && iterations == 0) bad("budget_b_ms", budget_b_ms, "0 needs an iteration cap");
+  if (budget_b_ms == 0 && (iterations_b < 0 ? iterations == 0 : iterations_b == 0)) bad("budget_b_ms", budget_b_ms, "0 needs an iteration cap");
+  if (iterations_b > 1000000000) bad("iterations_b", iterations_b, "must be at most 1e9");
   if (!(combat_noise >= 0 && combat_noise < 1)) bad("combat_noise", combat_noise, "must be in [0, 1)");
   if (!(travel_noise >= 0 && travel_noise < 1)) bad("travel_noise", travel_noise, "must be in [0, 1)");
   if (!(draw_margin >= 0 && draw_margin < 1)) bad("draw_margin", draw_margin, "must be in [0, 1)");
@@ -115,7 +116,7 @@ class Game {
   SearchBudget budget(bool player_b) const {
     const double ms = player_b && cfg_.budget_b_ms >= 0 ? cfg_.budget_b_ms : cfg_.budget_ms;
     SearchBudget b = ms > 0 ? SearchBudget::millis(ms) : SearchBudget{};
-    b.iterations = cfg_.iterations;
+    b.iterations = player_b && cfg_.iterations_b >= 0 ? static_cast<std::uint64_t>(cfg_.iterations_b) : cfg_.iterations;
     return b;
   }
 
@@ -158,6 +159,20 @@ class Game {
     s.own_upgrades = sc_.sides[side].upgrades;
     s.enemy_upgrades = sc_.sides[1 - side].upgrades;
     const Player me = player_of(side);
+    if (cfg_.observe_production)
+      for (int k = 0; k < 2; ++k)
+        for (const Production& p : sc_.sides[k].production)
+          for (const UnitObservation& u : p.units) {
+            ProductionObservation po;
+            po.enemy = k != side;
+            po.type_id = u.type_id;
+            po.type = u.type;
+            po.count = u.count;
+            po.region = u.region;
+            po.start = p.start;
+            po.every = p.every;
+            s.production.push_back(po);
+          }
     for (int i = 0; i < w_.size(); ++i) {
       const Group& g = w_.group(i);
       const model::UnitType& t = cat_.type(g.type);
@@ -231,7 +246,8 @@ class Game {
                             g.target != g.region ? fmt::format("->{}", g.target) : std::string());
     line += " orders:";
     for (const SquadOrder& o : plan.orders)
-      line += fmt::format(" {}:{}{}", o.squad, model::to_string(o.order), o.target_region != o.region ? fmt::format("->{}", o.target_region) : std::string());
+      line += fmt::format(" {}:{}{}{}", o.squad, model::to_string(o.order), o.target_region != o.region ? fmt::format("->{}", o.target_region) : std::string(),
+                          o.script.empty() ? std::string() : "(" + o.script + ")");
     return line;
   }
 

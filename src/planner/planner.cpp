@@ -92,25 +92,40 @@ struct Planner::Impl {
   }
   ~Impl() { stop_worker(); }
 
-  void ensure_model(const std::array<model::Upgrades, 2>& up) {
-    if (model && up == upgrades) return;
+  void ensure_model(const std::array<model::Upgrades, 2>& up, const std::vector<model::Reinforcement>& prod) {
+    if (model && up == upgrades && prod == model->production()) return;
     strategy.reset();
     game.reset();
-    model = std::make_unique<model::ForwardModel>(catalog, graph, up, config.model);
+    model = std::make_unique<model::ForwardModel>(catalog, graph, up, config.model, prod);
     upgrades = up;
     game = std::make_unique<model::RtsGame>(*model, eval);
     strategy = find_strategy(config.algorithm)->make(StrategyContext{*game, eval, config});
   }
 
   RootState observe(const Snapshot& s) {
-    ensure_model({s.own_upgrades, s.enemy_upgrades});
-    return build_root(s, *model, locate);
+    std::vector<model::Reinforcement> prod = production_of(s, catalog, graph, locate);
+    ensure_model({s.own_upgrades, s.enemy_upgrades}, prod);
+    RootState r = build_root(s, *model, locate);
+    r.production = std::move(prod);
+    return r;
   }
 
   Plan make_plan(const RootState& root, const Decision& d) const {
     Plan p;
     p.algorithm = config.algorithm;
     p.orders = orders_from(root, *model, d.has_move ? d.span() : std::span<const model::GroupAction>());
+    for (int k = 0; k < d.n_options; ++k) {
+      const Decision::Option& o = d.options[k];
+      p.options.push_back({d.options_group, model::to_string(o.option.script), o.option.goal, o.option.fight, o.visits, o.mean, o.chosen});
+    }
+    for (std::size_t i = 0; i < p.orders.size() && i < root.squads.size(); ++i) {
+      const int g = main_group(root.state, root.squads[i]);
+      if (g < 0) continue;
+      std::uint8_t sc = root.state.group(g).script;
+      for (int k = 0; k < d.n_actions; ++k)
+        if (d.actions[k].group == g) sc = d.scripts[k];
+      if (sc) p.orders[i].script = model::to_string(static_cast<model::Script>(sc));
+    }
     p.value = std::isfinite(d.value) ? d.value : 0.0;
     p.ignored_units = root.ignored_units;
     p.groups = root.state.size();
@@ -209,6 +224,7 @@ Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
     im.decision.n_actions = 0;
     im.decision.value = 0;
     im.decision.stats = {};
+    im.decision.n_options = 0;
   }
   Plan p = im.make_plan(root, im.decision);
   p.stats.elapsed_us = (now_ns() - t0) / 1000;
@@ -239,8 +255,9 @@ void Planner::update(const Snapshot& snapshot) {
     begin(snapshot);
     return;
   }
-  if (std::array<model::Upgrades, 2>{snapshot.own_upgrades, snapshot.enemy_upgrades} != im.upgrades) {
-    // New upgrades change the rules: restart the worker on a rebuilt model.
+  if (std::array<model::Upgrades, 2>{snapshot.own_upgrades, snapshot.enemy_upgrades} != im.upgrades ||
+      production_of(snapshot, im.catalog, im.graph, im.locate) != im.model->production()) {
+    // New upgrades or production change the rules: restart the worker on a rebuilt model.
     im.stop_worker();
     im.start_worker(im.observe(snapshot));
     return;

@@ -213,6 +213,38 @@ class Builder {
 
 }  // namespace
 
+std::vector<model::Reinforcement> production_of(const Snapshot& snap, const model::UnitCatalog& catalog,
+                                                const model::RegionGraph& graph, const RegionLocator& locate) {
+  std::vector<model::Reinforcement> out;
+  if (snap.production.size() > static_cast<std::size_t>(model::kMaxReinforcements))
+    throw InvalidArgument(fmt::format("snapshot: {} production entries, at most {}", snap.production.size(), model::kMaxReinforcements));
+  for (std::size_t i = 0; i < snap.production.size(); ++i) {
+    const ProductionObservation& p = snap.production[i];
+    const std::string where = fmt::format("snapshot: production[{}]", i);
+    const model::UnitType* t = nullptr;
+    if (p.type_id >= 0) {
+      if (!catalog.contains(p.type_id)) throw InvalidArgument(fmt::format("{}: unknown unit type id {}", where, p.type_id));
+      t = &catalog.type(static_cast<UnitTypeId>(p.type_id));
+    } else {
+      t = catalog.find(p.type);
+      if (!t) throw InvalidArgument(fmt::format("{}: unknown unit type '{}' (nearest: {})", where, p.type, catalog.nearest_name(p.type)));
+    }
+    if (t->is_building || !t->is_plannable) throw InvalidArgument(fmt::format("{}: {} is not a plannable mobile unit", where, t->name));
+    if (p.count < 1 || p.count > 1000) throw InvalidArgument(fmt::format("{}: count {} is outside 1..1000", where, p.count));
+    if (p.every < 24 || p.every > 24 * 3600) throw InvalidArgument(fmt::format("{}: every {} is outside 24..86400 frames", where, p.every));
+    if (p.start < 0 || p.start > kFrameNever / 4) throw InvalidArgument(fmt::format("{}: start {} is out of range", where, p.start));
+    RegionId r = p.region;
+    if (r == kNoRegion) {
+      if (!p.position || !std::isfinite(p.position->x) || !std::isfinite(p.position->y))
+        throw InvalidArgument(fmt::format("{}: no region and no finite position", where));
+      r = locate ? locate(*p.position) : graph.nearest_region(*p.position);
+    }
+    if (r == kNoRegion || r >= graph.size()) throw InvalidArgument(fmt::format("{}: region {} is out of range (the graph has {} regions)", where, r, graph.size()));
+    out.push_back({p.enemy ? Player::kMin : Player::kMax, t->id, static_cast<std::uint16_t>(p.count), r, p.start, p.every});
+  }
+  return out;
+}
+
 RootState build_root(const Snapshot& snapshot, const model::ForwardModel& model, const RegionLocator& locate) {
   return Builder(snapshot, model, locate).build();
 }

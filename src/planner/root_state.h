@@ -31,11 +31,15 @@ struct RootState {
   model::GameState state;         ///< normalised for a kMax search
   std::vector<SquadLink> squads;  ///< in snapshot order
   int ignored_units = 0;
+  std::vector<model::Reinforcement> production;  ///< the snapshot's, validated
 };
 
 /// Validates `snapshot` and builds the root. Throws InvalidArgument naming the bad field, or
 /// CapacityError when the armies need more than kMaxGroups groups.
 RootState build_root(const Snapshot& snapshot, const model::ForwardModel& model, const RegionLocator& locate);
+/// The snapshot's production as the model takes it (InvalidArgument naming the entry).
+std::vector<model::Reinforcement> production_of(const Snapshot& snapshot, const model::UnitCatalog& catalog,
+                                                const model::RegionGraph& graph, const RegionLocator& locate);
 
 /// The group squad `l` follows in `s` (-1 when none).
 int main_group(const model::GameState& s, const SquadLink& l) noexcept;

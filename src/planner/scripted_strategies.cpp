@@ -23,6 +23,7 @@ class ScriptedStrategy : public Strategy {
   void decide(const GameState& root, const SearchBudget&, Executor&, Decision& out) noexcept override {
     const std::int64_t t0 = now_ns();
     out.n_actions = 0;
+    out.n_options = 0;
     out.has_move = false;
     out.value = 0;
     out.stats = {};

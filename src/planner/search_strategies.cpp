@@ -5,6 +5,7 @@
 // (model/portfolio_game.h), one squad per decision; `orders` is the original abstraction, a
 // joint action of one order per group (model/rts_game.h).
 #include <algorithm>
+#include <cmath>
 
 #include "search/mctscd_impl.h"
 #include "search/negamax_impl.h"
@@ -40,6 +41,7 @@ void take(Result&& r, Decision& out) noexcept {
   else out.n_actions = 0;
   out.value = r.value;
   out.stats = std::move(r.stats);
+  out.n_options = 0;
 }
 
 class MctscdStrategy final : public Strategy {
@@ -131,27 +133,53 @@ class PortfolioMctscdStrategy final : public Strategy {
     });
     out.value = r.value;
     out.stats = std::move(r.stats);
+    // The root squad's options with their statistics.
+    out.n_options = 0;
+    out.options_group = r.root_moves.squad.n > 0 ? r.root_moves.squad.members[0] : -1;
+    for (int o = 0; o < r.root_moves.n && r.has_move; ++o) {
+      model::ScriptMove m;
+      game_.decode(r.root_moves, static_cast<std::uint64_t>(o), m);
+      Decision::Option& d = out.options[out.n_options++];
+      d = {m.option, 0, 0.0, r.line_length > 0 && m == r.line[0]};
+      for (int k = 0; k < r.n_children; ++k)
+        if (r.children[k].move_hash == m.hash()) d.visits = r.children[k].visits, d.mean = r.children[k].mean;
+    }
   }
   bool anytime() const noexcept override { return true; }
   bool restarts() const noexcept override { return false; }
 
  private:
   // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
-  // the planner) unless the search found an option better by more than `stability` in mean.
+  // the planner; hold when it has none) unless the search's choice beats it by `stability`
+  // standard errors of the difference of their means. Later squads take the line's move only
+  // when its node has at least kMinLineVisits visits (else they keep their script).
+  static constexpr std::uint64_t kMinLineVisits = 8;
   void keep_previous(const model::GameState& root, search::MctscdResult<PortfolioGame>& r) noexcept {
+    for (int i = 1; i < r.line_length; ++i)
+      if (r.line_visits[i] < kMinLineVisits) {
+        r.line_length = i;
+        break;
+      }
     if (r.line_length == 0 || stability_ <= 0) return;
     const model::SquadChoices& ch = r.root_moves;
     if (ch.squad.n == 0) return;
-    const int cur = PortfolioGame::option_of(ch, static_cast<model::Script>(root.group(ch.squad.members[0]).script));
-    if (cur < 0 || find_option(ch, r.line[0]) == cur) return;
+    int cur = PortfolioGame::option_of(ch, static_cast<model::Script>(root.group(ch.squad.members[0]).script));
+    if (cur < 0) cur = 0;  // no script yet: hold is the default plan
+    if (find_option(ch, r.line[0]) == cur) return;
     model::ScriptMove keep;
     game_.decode(ch, static_cast<std::uint64_t>(cur), keep);
-    double best_mean = -2, cur_mean = -2;
+    const search::MctscdResult<PortfolioGame>::Child *best = nullptr, *current = nullptr;
     for (int k = 0; k < r.n_children; ++k) {
-      if (r.children[k].move_hash == r.line[0].hash()) best_mean = r.children[k].mean;
-      if (r.children[k].move_hash == keep.hash() && r.children[k].visits > 0) cur_mean = r.children[k].mean;
+      if (r.children[k].move_hash == r.line[0].hash()) best = &r.children[k];
+      if (r.children[k].move_hash == keep.hash()) current = &r.children[k];
     }
-    if (cur_mean > -2 && best_mean - cur_mean < stability_) {
+    bool switch_ok = best != nullptr && current != nullptr && current->visits > 0 && best->visits > 1;
+    if (switch_ok) {
+      const double se = std::sqrt(best->stddev * best->stddev / static_cast<double>(best->visits) +
+                                  current->stddev * current->stddev / static_cast<double>(std::max<std::uint64_t>(current->visits, 2)));
+      switch_ok = best->mean - current->mean > stability_ * se;
+    }
+    if (!switch_ok) {
       r.line[0] = keep;
       r.line_length = 1;
     }
@@ -191,6 +219,7 @@ class PortfolioNegamaxStrategy final : public Strategy {
       total.max_depth = std::max(total.max_depth, r.stats.max_depth);
     });
     total.elapsed_us = (now_ns() - t0) / 1000;
+    out.n_options = 0;
     out.value = value;
     out.stats = std::move(total);
   }

@@ -11,6 +11,7 @@
 #include "staralgo/core/budget.h"
 #include "staralgo/core/executor.h"
 #include "staralgo/model/action_generator.h"
+#include "staralgo/model/portfolio_game.h"
 #include "staralgo/model/rts_game.h"
 #include "staralgo/planner/planner.h"
 
@@ -25,6 +26,16 @@ struct Decision {
   bool has_move = false;
   double value = 0;
   search::SearchStats stats;
+  /// The first decided squad's options and their statistics (MCTSCD over scripts).
+  struct Option {
+    model::ScriptOption option;
+    std::uint64_t visits = 0;
+    double mean = 0;
+    bool chosen = false;
+  };
+  Option options[model::kScriptCount];
+  int n_options = 0;
+  int options_group = -1;
   /// Takes a joint action over `moves` (leaders and their followers) as the decision.
   void set_joint(const model::ChoiceSet& moves, const model::JointAction& move) noexcept;
   std::span<const model::GroupAction> span() const noexcept { return {actions, static_cast<std::size_t>(n_actions)}; }

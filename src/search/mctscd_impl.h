@@ -277,6 +277,7 @@ struct Mctscd<G>::Impl {
       Node& n = node(ws.path[i]);
       if (done) {
         n.value_sum.fetch_add(value, std::memory_order_relaxed);
+        if (i == 1) data(ws.path[i]).value_sq_sum.fetch_add(value * value, std::memory_order_relaxed);  // root children
         n.visits.fetch_add(1, std::memory_order_relaxed);
       }
       if (vl) n.vloss.fetch_sub(vl, std::memory_order_relaxed);
@@ -499,7 +500,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   struct Entry {
     std::uint64_t hash;
     std::uint64_t visits;
-    double sum;
+    double sum, sq_sum;
     std::uint32_t handle;
   };
   Entry entries[512];
@@ -513,7 +514,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
       const std::uint64_t v = im.node(c).visits.load(std::memory_order_relaxed);
       if (k == ne) {
         if (ne == 512) continue;
-        entries[ne] = Entry{hsh, 0, 0.0, c};
+        entries[ne] = Entry{hsh, 0, 0.0, 0.0, c};
         handle_visits[ne++] = v;
       } else if (v > handle_visits[k]) {
         entries[k].handle = c;  // the tree that visited this move most continues the line
@@ -521,11 +522,15 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
       }
       entries[k].visits += v;
       entries[k].sum += im.node(c).value_sum.load(std::memory_order_relaxed);
+      entries[k].sq_sum += im.data(c).value_sq_sum.load(std::memory_order_relaxed);
     }
   int best = -1;
   for (int k = 0; k < ne && result.n_children < MctscdResult<G>::kMaxChildren; ++k)
-    result.children[result.n_children++] = {entries[k].hash, entries[k].visits,
-                                            entries[k].visits ? entries[k].sum / static_cast<double>(entries[k].visits) : 0.0};
+  {
+    const double n = static_cast<double>(entries[k].visits), mean = n > 0 ? entries[k].sum / n : 0.0;
+    const double var = n > 1 ? std::max(0.0, (entries[k].sq_sum - n * mean * mean) / (n - 1)) : 1.0;
+    result.children[result.n_children++] = {entries[k].hash, entries[k].visits, mean, std::sqrt(var)};
+  }
   for (int k = 0; k < ne; ++k) {
     if (entries[k].visits == 0) continue;
     if (best < 0) {
@@ -543,6 +548,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
     result.value = entries[best].sum / static_cast<double>(entries[best].visits);
     result.move_visits = entries[best].visits;
     result.line[0] = result.move;
+    result.line_visits[0] = entries[best].visits;
     result.line_length = 1;
     // The line: most visited children while the root's mover decides again at the root frame.
     for (std::uint32_t h = entries[best].handle; result.line_length < MctscdResult<G>::kMaxLine;) {
@@ -557,6 +563,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
         if (v > next_visits) next = c, next_visits = v;
       }
       if (next == kNullNode) break;
+      result.line_visits[result.line_length] = next_visits;
       game.load_move(im.data(next).move(), result.line[result.line_length++]);
       h = next;
     }

@@ -24,6 +24,7 @@
 #include <array>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "staralgo/model/combat_model.h"
 #include "staralgo/model/damage_table.h"
@@ -57,6 +58,20 @@ struct ModelParams {
   void validate() const;
 };
 
+/// Units that keep arriving: `count` units of `type` appear in `region` at frames start,
+/// start + every, ... while `player` still owns a building (a bot's production, or an estimate
+/// of the enemy's). Absolute frames, so one schedule serves every search of a game.
+struct Reinforcement {
+  Player player = Player::kMax;
+  UnitTypeId type = 0;
+  std::uint16_t count = 1;
+  RegionId region = 0;
+  Frame start = 0;
+  Frame every = 0;
+  friend bool operator==(const Reinforcement&, const Reinforcement&) = default;
+};
+inline constexpr int kMaxReinforcements = 64;
+
 /// One group's new order inside a joint action.
 struct GroupAction {
   std::int16_t group = 0;
@@ -67,7 +82,8 @@ class ForwardModel {
  public:
   /// The catalog and graph must outlive the model. Throws InvalidArgument on bad parameters.
   ForwardModel(const UnitCatalog& catalog, const RegionGraph& graph,
-               const std::array<Upgrades, 2>& upgrades = {}, ModelParams params = {});
+               const std::array<Upgrades, 2>& upgrades = {}, ModelParams params = {},
+               std::vector<Reinforcement> production = {});
   ~ForwardModel();
   ForwardModel(const ForwardModel&) = delete;
   ForwardModel& operator=(const ForwardModel&) = delete;
@@ -77,6 +93,7 @@ class ForwardModel {
   const DamageTable& damage() const noexcept { return damage_; }
   const CombatModel& combat() const noexcept { return *combat_; }
   const ModelParams& params() const noexcept { return params_; }
+  const std::vector<Reinforcement>& production() const noexcept { return production_; }
 
   /// A fresh group of `count` units of `type` at full health, idle and ready now.
   Group make_group(Player p, UnitTypeId type, int count, RegionId region, Frame now = 0) const noexcept;
@@ -115,12 +132,17 @@ class ForwardModel {
   static void served_delays(const GameState& s, CombatInput& in) noexcept;
   void schedule_attacks(GameState& s, RegionId r) const noexcept;
   void remove_dead(GameState& s) const noexcept;
+  /// The first production frame after `now` (kFrameNever when none).
+  Frame next_spawn(Frame now) const noexcept;
+  /// Adds the units due at frame `f`; true when any appeared.
+  bool spawn(GameState& s, Frame f) const noexcept;
 
   const UnitCatalog* catalog_;
   const RegionGraph* graph_;
   ModelParams params_;
   DamageTable damage_;
   std::unique_ptr<CombatModel> combat_;
+  std::vector<Reinforcement> production_;
 };
 
 }  // namespace staralgo::model

@@ -47,9 +47,10 @@ struct ScriptMove {
 struct PortfolioParams {
   ScriptParams scripts;
   double keep = 0.8;  ///< playouts: probability that a ready squad keeps its script
-  /// Plan stability: a squad switches from the script it follows only to an option whose mean
-  /// value is higher by more than this (0: always the search's choice).
-  double stability = 0.02;
+  /// Plan stability: a squad switches from the script it follows (hold when none) only to an
+  /// option whose mean beats it by this many standard errors of the difference (0: always the
+  /// search's choice).
+  double stability = 1.0;
   /// The opponent's scripts at the root come from its observed orders (infer_scripts); false:
   /// drawn uniformly in the playouts.
   bool infer_opponent = true;

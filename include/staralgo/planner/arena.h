@@ -28,6 +28,7 @@ struct ArenaConfig {
   double budget_ms = 5;             ///< wall-clock budget per call (0: none)
   double budget_b_ms = -1;          ///< player B's budget when different (< 0: budget_ms)
   std::uint64_t iterations = 0;     ///< iteration / node cap per call (0: none); with budget_ms 0: deterministic
+  long long iterations_b = -1;      ///< player B's cap when different (< 0: iterations)
   model::ModelParams world;         ///< the world's rules (combat model...)
   double combat_noise = 0;          ///< each fighting group's pool is scaled by 1 + U(-x, x) per decision
   double travel_noise = 0;          ///< each move's duration is scaled by 1 + U(-x, x)
@@ -37,6 +38,9 @@ struct ArenaConfig {
   /// Snapshots carry the orders under way (own: what was ordered; enemy: fog-free movement) so
   /// planners see committed squads as committed; false: every squad looks idle (the old world).
   bool observe_orders = true;
+  /// Snapshots carry both sides' production schedules (fog-free), so the searches play the
+  /// reinforcements into their futures.
+  bool observe_production = true;
   void validate() const;            ///< throws InvalidArgument naming the bad field
 };
 

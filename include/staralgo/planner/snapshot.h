@@ -50,6 +50,21 @@ struct SquadObservation {
   std::optional<OrderObservation> order;  ///< the squad's current order, when it has one
 };
 
+/// Units that keep arriving (own: what the bot is building; enemy: an estimate): `count` units of
+/// the type appear at the place every `every` frames from frame `start` (absolute) while the
+/// side still owns a building. The search plays them into its futures, so a defender's
+/// reinforcements and the time an attack gives the other side are part of what it weighs.
+struct ProductionObservation {
+  bool enemy = false;
+  int type_id = -1;                  ///< BWAPI UnitType id; when < 0, `type` names it
+  std::string type;
+  int count = 1;
+  RegionId region = kNoRegion;       ///< where they appear, or
+  std::optional<Position> position;  ///< its position in px
+  Frame start = 0;
+  Frame every = 0;                   ///< 24..86400 frames
+};
+
 /// A snapshot of the game from the planning bot's side.
 struct Snapshot {
   Frame frame = 0;
@@ -58,6 +73,7 @@ struct Snapshot {
   std::vector<UnitObservation> enemies;         ///< known enemy units and buildings
   model::Upgrades own_upgrades;
   model::Upgrades enemy_upgrades;
+  std::vector<ProductionObservation> production;  ///< both sides' (optional)
 };
 
 }  // namespace staralgo::planner

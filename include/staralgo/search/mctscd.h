@@ -74,6 +74,7 @@ struct MctscdResult {
   /// root's frame (a game that splits one player's decision into several moves, e.g. one per
   /// squad, gets the rest of the decision here); line[0] == move when line_length > 0.
   typename G::Move line[kMaxLine]{};
+  std::uint64_t line_visits[kMaxLine]{};  ///< visits of each line move's node
   int line_length = 0;
   /// The root's children merged over the trees (first kMaxChildren), for callers that weigh
   /// the choice themselves (e.g. keep the previous plan unless another is clearly better).
@@ -81,7 +82,8 @@ struct MctscdResult {
   struct Child {
     std::uint64_t move_hash = 0;
     std::uint64_t visits = 0;
-    double mean = 0;  ///< kMax's view
+    double mean = 0;    ///< kMax's view
+    double stddev = 1;  ///< of the backed-up values (1 with fewer than two visits)
   };
   Child children[kMaxChildren];
   int n_children = 0;

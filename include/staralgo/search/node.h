@@ -49,6 +49,7 @@ static_assert(std::is_trivially_destructible_v<Node>);
 
 struct NodeData {
   std::uint64_t move_hash = 0;
+  std::atomic<double> value_sq_sum{0.0};  ///< sum of squared backed-up values (spread of a choice)
   const unsigned char* bytes = nullptr;  ///< move bytes, then state bytes
   std::uint32_t state_size = 0;
   std::uint16_t move_size = 0;
