@@ -85,6 +85,7 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
     } else if (k == "keep") c.portfolio.keep = to_number(k, v);
     else if (k == "stability") c.portfolio.stability = to_number(k, v);
     else if (k == "infer") c.portfolio.infer_opponent = to_int(k, v) != 0;
+    else if (k == "per_squad") c.portfolio.per_squad = to_int(k, v) != 0;
     else if (k == "raid_margin") c.portfolio.scripts.raid_margin = to_number(k, v);
     else if (k == "engage_margin") c.portfolio.scripts.engage_margin = to_number(k, v);
     else if (k == "scripts") {
@@ -105,7 +106,7 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
     else
       throw InvalidArgument(fmt::format("spec '{}': unknown key '{}' (threads, seed, c, eps, horizon, max_depth, parallel, "
                                         "policy, playouts, final, depth, children, tt_bits, playout_frames, combat, retreat, actions, keep, scripts, "
-                                        "raid_margin, engage_margin, stability, infer)",
+                                        "raid_margin, engage_margin, stability, infer, per_squad)",
                                         spec, k));
   }
 }

@@ -54,6 +54,26 @@ void PortfolioGame::sample_policy(const State& s, const Moves& m, Rng& rng, Move
   sample_uniform(m, rng, out);
 }
 
+void PortfolioGame::playout_step(State& s, Player p, Moves& buf, Rng& rng) const noexcept {
+  buf.player = p;
+  portfolio_.next_squad(s, p, buf.squad);
+  if (buf.squad.n == 0) {
+    buf.n = 0;
+    return;
+  }
+  const auto current = static_cast<Script>(s.group(buf.squad.members[0]).script);
+  Move mv;
+  if (current != Script::kNone && rng.uniform() < params_.keep &&
+      portfolio_.option_for(s, buf.squad, current, buf.option[0], buf.actions)) {
+    buf.n = 1;
+    decode(buf, 0, mv);
+  } else {
+    buf.n = portfolio_.options(s, buf.squad, buf.option, buf.actions);
+    sample_uniform(buf, rng, mv);
+  }
+  apply(s, buf, mv);
+}
+
 void PortfolioGame::most_probable(const State& s, const Moves& m, Move& out) const noexcept {
   const int o = m.squad.n > 0 ? option_of(m, static_cast<Script>(s.group(m.squad.members[0]).script)) : -1;
   decode(m, static_cast<std::uint64_t>(o >= 0 ? o : 0), out);

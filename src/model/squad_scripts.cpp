@@ -248,6 +248,23 @@ Action ScriptPortfolio::action_for(const GameState&, const Group& g, const Actio
   return best ? *best : idle;
 }
 
+bool ScriptPortfolio::option_for(const GameState& s, const Squad& q, Script script, ScriptOption& out, Action* actions) const noexcept {
+  const int sc = static_cast<int>(script);
+  if (q.n == 0 || sc <= 0 || sc >= kScriptCount || !(params_.enabled & (1u << sc))) return false;
+  Situation sit;
+  situation(s, q.player, sit);
+  bool fight = true;
+  const RegionId goal = goal_of(script, s, q, sit, fight);
+  if (goal == kNoRegion) return false;
+  for (int m = 0; m < q.n; ++m) {
+    Action buf[kMaxActionsPerGroup];
+    const int k = model_->legal_actions(s, q.members[m], buf);
+    actions[m] = action_for(s, s.group(q.members[m]), buf, k, fight, goal);
+  }
+  out = ScriptOption{script, fight, goal, static_cast<std::uint8_t>(1u << sc)};
+  return true;
+}
+
 int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* out, Action* actions) const noexcept {
   if (q.n == 0) return 0;
   Situation sit;

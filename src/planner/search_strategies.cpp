@@ -109,14 +109,41 @@ int find_option(const model::SquadChoices& choices, const model::ScriptMove& wan
   return -1;
 }
 
+// Ready squads of kMax: distinct (region, flyer) among its ready groups.
+int squads_left(const model::GameState& s) noexcept {
+  RegionId seen[model::kMaxGroups];
+  bool fly[model::kMaxGroups];
+  int n = 0;
+  for (const model::Group& g : s.groups()) {
+    if (g.player != Player::kMax || g.is_building() || g.end > s.frame()) continue;
+    int k = 0;
+    while (k < n && !(seen[k] == g.region && fly[k] == g.is_flyer())) ++k;
+    if (k == n) seen[n] = g.region, fly[n++] = g.is_flyer();
+  }
+  return n;
+}
+
+// The share of what is left of `budget` for one of `left` squads.
+SearchBudget slice(const SearchBudget& budget, int left) noexcept {
+  SearchBudget b = budget;
+  left = std::max(1, left);
+  if (budget.has_deadline()) b.deadline_ns = now_ns() + std::max<std::int64_t>(0, (budget.deadline_ns - now_ns()) / left);
+  if (budget.iterations) b.iterations = std::max<std::uint64_t>(1, budget.iterations / static_cast<std::uint64_t>(left));
+  return b;
+}
+
 class PortfolioMctscdStrategy final : public Strategy {
  public:
   PortfolioMctscdStrategy(const StrategyContext& c, search::MctscdParams p)
       : game_(c.game.model(), c.eval, c.config.portfolio), engine_(game_, p), stability_(c.config.portfolio.stability),
-        infer_(c.config.portfolio.infer_opponent) {}
+        infer_(c.config.portfolio.infer_opponent), per_squad_(c.config.portfolio.per_squad) {}
   void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
     model::GameState start = root;
     if (infer_) game_.infer_scripts(start, Player::kMin);
+    if (per_squad_) {
+      decide_per_squad(start, budget, executor, out);
+      return;
+    }
     auto r = engine_.search(start, budget, executor);
     keep_previous(root, r);
     int next = 0;
@@ -132,8 +159,51 @@ class PortfolioMctscdStrategy final : public Strategy {
       }
     });
     out.value = r.value;
+    explain(r, out);
     out.stats = std::move(r.stats);
-    // The root squad's options with their statistics.
+  }
+  bool anytime() const noexcept override { return true; }
+  bool restarts() const noexcept override { return false; }
+
+ private:
+  // One search per squad, each with its share of what is left of the budget; the next search
+  // reuses the subtree below the move just made.
+  void decide_per_squad(const model::GameState& start, const SearchBudget& budget, Executor& executor, Decision& out) noexcept {
+    search::SearchStats total;
+    double value = 0;
+    bool first = true;
+    const std::int64_t t0 = now_ns();
+    out.n_options = 0;
+    decide_squads(game_, start, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+      auto r = engine_.search(s, slice(budget, squads_left(s)), executor);
+      keep_previous(s, r);
+      const int o = r.line_length > 0 ? find_option(ch, r.line[0]) : -1;
+      if (o >= 0) game_.decode(ch, static_cast<std::uint64_t>(o), mv);
+      else game_.most_probable(s, ch, mv);
+      if (first) {
+        explain(r, out);
+        value = r.value;
+        total.workers = r.stats.workers;
+        first = false;
+      }
+      total.iterations += r.stats.iterations;
+      total.playouts += r.stats.playouts;
+      total.nodes = std::max(total.nodes, r.stats.nodes);
+      total.reused_nodes += r.stats.reused_nodes;
+      total.arena_bytes = std::max(total.arena_bytes, r.stats.arena_bytes);
+      total.max_depth = std::max(total.max_depth, r.stats.max_depth);
+      total.memory_capped |= r.stats.memory_capped;
+      total.aborted_iteration |= r.stats.aborted_iteration;
+      if (total.worker_iterations.size() < r.stats.worker_iterations.size()) total.worker_iterations.resize(r.stats.worker_iterations.size());
+      for (std::size_t w = 0; w < r.stats.worker_iterations.size(); ++w) total.worker_iterations[w] += r.stats.worker_iterations[w];
+    });
+    total.elapsed_us = (now_ns() - t0) / 1000;
+    out.value = value;
+    out.stats = std::move(total);
+  }
+
+  // The root squad's options with their statistics.
+  void explain(const search::MctscdResult<PortfolioGame>& r, Decision& out) const noexcept {
     out.n_options = 0;
     out.options_group = r.root_moves.squad.n > 0 ? r.root_moves.squad.members[0] : -1;
     for (int o = 0; o < r.root_moves.n && r.has_move; ++o) {
@@ -145,10 +215,7 @@ class PortfolioMctscdStrategy final : public Strategy {
         if (r.children[k].move_hash == m.hash()) d.visits = r.children[k].visits, d.mean = r.children[k].mean;
     }
   }
-  bool anytime() const noexcept override { return true; }
-  bool restarts() const noexcept override { return false; }
 
- private:
   // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
   // the planner; hold when it has none) unless the search's choice beats it by `stability`
   // standard errors of the difference of their means. Later squads take the line's move only
@@ -189,6 +256,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   search::Mctscd<PortfolioGame> engine_;
   double stability_;
   bool infer_;
+  bool per_squad_;
 };
 
 // Negamax decides one squad per search, splitting the budget over the squads still to decide.
@@ -204,11 +272,7 @@ class PortfolioNegamaxStrategy final : public Strategy {
     model::GameState start = root;
     if (c_infer_) game_.infer_scripts(start, Player::kMin);
     decide_squads(game_, start, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
-      SearchBudget b = budget;
-      const int left = std::max(1, squads_left(s));
-      if (budget.has_deadline()) b.deadline_ns = now_ns() + std::max<std::int64_t>(0, (budget.deadline_ns - now_ns()) / left);
-      if (budget.iterations) b.iterations = std::max<std::uint64_t>(1, budget.iterations / static_cast<std::uint64_t>(left));
-      auto r = engine_.search(s, b);
+      auto r = engine_.search(s, slice(budget, squads_left(s)));
       const int o = r.has_move ? find_option(ch, r.move) : -1;
       if (o >= 0) game_.decode(ch, static_cast<std::uint64_t>(o), mv);
       else game_.most_probable(s, ch, mv);
@@ -226,20 +290,6 @@ class PortfolioNegamaxStrategy final : public Strategy {
   bool anytime() const noexcept override { return anytime_; }
 
  private:
-  // Ready squads of kMax: distinct (region, flyer) among its ready groups.
-  static int squads_left(const model::GameState& s) noexcept {
-    RegionId seen[model::kMaxGroups];
-    bool fly[model::kMaxGroups];
-    int n = 0;
-    for (const model::Group& g : s.groups()) {
-      if (g.player != Player::kMax || g.is_building() || g.end > s.frame()) continue;
-      int k = 0;
-      while (k < n && !(seen[k] == g.region && fly[k] == g.is_flyer())) ++k;
-      if (k == n) seen[n] = g.region, fly[n++] = g.is_flyer();
-    }
-    return n;
-  }
-
   PortfolioGame game_;
   search::Negamax<PortfolioGame> engine_;
   bool anytime_;

@@ -241,6 +241,12 @@ struct Mctscd<G>::Impl {
         game.advance(s, limit_frame);
         continue;
       }
+      if constexpr (HasPlayoutStep<G>) {
+        if (params.informed_playouts) {
+          game.playout_step(s, p, ws.moves, ws.rng);
+          continue;
+        }
+      }
       game.moves(s, p, ws.moves);
       if (params.informed_playouts) game.sample_policy(s, ws.moves, ws.rng, ws.move);
       else game.sample_uniform(ws.moves, ws.rng, ws.move);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "model/model_fixture.h"
+#include "staralgo/core/error.h"
 #include "staralgo/core/rng.h"
 #include "staralgo/model/evaluation.h"
 #include "staralgo/model/portfolio_game.h"
@@ -223,6 +224,52 @@ TEST(SteppedFights, TenZealotsBeatSixDragoonsInOneFrameSteps) {
   for (int k = 0; k < 2000 && !f.fm->terminal(s); ++k) f.fm->advance(s, s.frame() + 1);
   EXPECT_EQ(s.unit_count(Player::kMin), 0);
   EXPECT_GE(s.unit_count(Player::kMax), 5);
+}
+
+}  // namespace
+}  // namespace staralgo::model
+
+namespace staralgo::model {
+namespace {
+
+// Production: units appear on schedule while their side owns a building, and the arrival is a
+// decision point; a side with no building gets nothing.
+TEST(Production, ReinforcementsArriveOnScheduleWhileABuildingStands) {
+  ModelFixture base;
+  const UnitTypeId ling = id("Zerg_Zergling");
+  ForwardModel fm(UnitCatalog::standard(), base.graph, {}, {},
+                  {Reinforcement{Player::kMin, ling, 4, 15, 1000, 480}, Reinforcement{Player::kMax, id("Terran_Marine"), 2, 0, 0, 240}});
+  GameState s;
+  s.set_frame(1100);
+  s.add(fm.make_group(Player::kMin, id("Zerg_Hatchery"), 1, 15, 1100));
+  s.add(fm.make_group(Player::kMin, ling, 6, 14, 1100));
+  s.add(fm.make_group(Player::kMax, id("Terran_Marine"), 5, 3, 1100));  // no building: no marines
+  fm.normalize_root(s);
+  for (Group& g : s.groups())
+    if (!g.is_building()) g.order = Order::kIdle, g.end = 5000;
+  fm.advance(s, 4000);
+  EXPECT_EQ(s.frame(), 1480);  // the next spawn: 1000 + 480
+  int lings_at_15 = 0, marines = 0;
+  for (const Group& g : s.groups()) {
+    if (g.type == ling && g.region == 15) {
+      lings_at_15 += g.count;
+      EXPECT_EQ(g.end, 1480);
+    }
+    if (g.player == Player::kMax) marines += g.count;
+  }
+  EXPECT_EQ(lings_at_15, 4);
+  EXPECT_EQ(marines, 5);
+  EXPECT_EQ(fm.to_move(s), Player::kMin);  // the new units decide
+}
+
+TEST(Production, BadEntriesAreNamedErrors) {
+  ModelFixture base;
+  EXPECT_THROW(ForwardModel(UnitCatalog::standard(), base.graph, {}, {}, {Reinforcement{Player::kMin, id("Zerg_Hatchery"), 1, 0, 0, 480}}),
+               InvalidArgument);
+  EXPECT_THROW(ForwardModel(UnitCatalog::standard(), base.graph, {}, {}, {Reinforcement{Player::kMin, id("Zerg_Zergling"), 1, 999, 0, 480}}),
+               InvalidArgument);
+  EXPECT_THROW(ForwardModel(UnitCatalog::standard(), base.graph, {}, {}, {Reinforcement{Player::kMin, id("Zerg_Zergling"), 1, 0, 0, 3}}),
+               InvalidArgument);
 }
 
 }  // namespace

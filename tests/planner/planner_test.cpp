@@ -370,6 +370,31 @@ TEST(PlannerOrders, BadOrdersAreNamedErrors) {
   EXPECT_THROW(planner.plan(s, SearchBudget::capped(5)), InvalidArgument);
 }
 
+TEST(PlannerProduction, SnapshotProductionIsValidatedAndUsed) {
+  Planner planner(test::grid_graph());
+  Snapshot s = skirmish();
+  ProductionObservation p;
+  p.enemy = true;
+  p.type = "Protoss_Zealot";
+  p.count = 2;
+  p.region = 15;
+  p.start = 1200;
+  p.every = 480;
+  s.production.push_back(p);
+  const Plan ok = planner.plan(s, SearchBudget::capped(50));
+  EXPECT_EQ(ok.orders.size(), s.squads.size());
+  s.production[0].type = "Protoss_Zealotte";
+  try {
+    planner.plan(s, SearchBudget::capped(5));
+    FAIL() << "accepted an unknown production type";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("production[0]"), std::string::npos) << e.what();
+  }
+  s.production[0].type = "Protoss_Zealot";
+  s.production[0].every = 5;
+  EXPECT_THROW(planner.plan(s, SearchBudget::capped(5)), InvalidArgument);
+}
+
 // The portfolio search and the orders search both give one legal order per squad, and
 // iteration-capped portfolio runs are deterministic.
 TEST(PlannerScripts, BothActionSpacesPlanAndScriptsAreDeterministic) {

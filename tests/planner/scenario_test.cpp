@@ -29,7 +29,11 @@ TEST(Scenario, BundledScenariosLoadAndPlan) {
     const Scenario s = load_scenario(path, g);
     for (int side = 0; side < 2; ++side) {
       EXPECT_FALSE(s.sides[side].squads.empty()) << path;
-      EXPECT_FALSE(s.sides[side].buildings.empty()) << path;
+      // Mirrors are whole games (bases, production); the benchmark state has no buildings.
+      if (s.name.ends_with("-mirror")) {
+        EXPECT_FALSE(s.sides[side].buildings.empty()) << path;
+        EXPECT_FALSE(s.sides[side].production.empty()) << path;
+      }
       Planner p(g, make_config([](PlannerConfig& c) { c.algorithm = "attack-nearest"; }));
       const Plan plan = p.plan(s.snapshot(side), SearchBudget::capped(10));
       EXPECT_EQ(plan.orders.size(), s.sides[side].squads.size()) << path;

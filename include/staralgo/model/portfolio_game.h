@@ -54,6 +54,9 @@ struct PortfolioParams {
   /// The opponent's scripts at the root come from its observed orders (infer_scripts); false:
   /// drawn uniformly in the playouts.
   bool infer_opponent = true;
+  /// MCTSCD: one search per squad with its share of the budget (true), or one search whose
+  /// principal line decides the squads (false).
+  bool per_squad = false;
   void validate() const;
 };
 
@@ -80,6 +83,10 @@ class PortfolioGame {
   void sample_uniform(const Moves& m, Rng& rng, Move& out) const noexcept;
   /// Keeps the squad's script with probability `keep`, else draws uniformly.
   void sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept;
+  /// One playout decision of `p` in place (search/game.h's optional fast path): the next squad
+  /// keeps its script with probability `keep` — only that script is evaluated — else draws one
+  /// of all the options uniformly. The same distribution as moves() + sample_policy().
+  void playout_step(State& s, Player p, Moves& buf, Rng& rng) const noexcept;
   /// The squad's current script when it is offered, else hold.
   void most_probable(const State& s, const Moves& m, Move& out) const noexcept;
   void apply(State& s, const Moves& m, const Move& mv) const noexcept;

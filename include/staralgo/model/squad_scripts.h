@@ -79,6 +79,11 @@ class ScriptPortfolio {
   /// m's concrete action under option o. Returns the count (>= 1; 0 only for an empty squad).
   int options(const GameState& s, const Squad& q, ScriptOption* out, Action* actions) const noexcept;
 
+  /// The option of one script for squad `q` (what options() would merge it into), with the
+  /// members' actions in `actions[0..q.n)`; false when the script has no goal here (e.g. raid
+  /// with nothing to raid) or is not enabled.
+  bool option_for(const GameState& s, const Squad& q, Script script, ScriptOption& out, Action* actions) const noexcept;
+
   /// Lanchester-square strength ratio of `ours` against `theirs` (> 1: ours should win); the
   /// groups are given by index. +inf when theirs cannot fight back, 0 when ours cannot hurt.
   double strength_ratio(const GameState& s, const std::int16_t* ours, int n_ours, const std::int16_t* theirs,

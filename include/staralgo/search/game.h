@@ -49,4 +49,12 @@ concept DurativeGame = requires(const G& g, typename G::State& s, const typename
   { g.state_hash(cs) } -> std::same_as<std::uint64_t>;  // exact content hash (transposition table)
 };
 
+/// Optional fast path of the default policy: one playout decision of player `p` applied in
+/// place, drawn from the same distribution as moves() + sample_policy() + apply(), but free to
+/// evaluate only what the draw needs. Searches use it when the game has it.
+template <class G>
+concept HasPlayoutStep = requires(const G& g, typename G::State& s, typename G::Moves& ms, Rng& rng) {
+  g.playout_step(s, Player::kMax, ms, rng);
+};
+
 }  // namespace staralgo::search
