@@ -50,7 +50,7 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
     else if (k == "seed") c.seed = static_cast<std::uint64_t>(to_int(k, v));
     else if (k == "c") c.mctscd.exploration_c = to_number(k, v);
     else if (k == "eps") c.mctscd.epsilon = to_number(k, v);
-    else if (k == "horizon") c.mctscd.horizon_frames = c.negamax.horizon_frames = to_int(k, v);
+    else if (k == "horizon") c.horizon = c.mctscd.horizon_frames = c.negamax.horizon_frames = to_int(k, v);
     else if (k == "max_depth") c.mctscd.max_depth = to_int(k, v);
     else if (k == "parallel") c.mctscd.parallel = parse_parallel(std::string(v));
     else if (k == "policy") {
@@ -83,6 +83,7 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
       else if (v == "orders") c.actions = planner::ActionSpace::kOrders;
       else throw InvalidArgument(fmt::format("spec key 'actions': '{}' is not scripts or orders", v));
     } else if (k == "keep") c.portfolio.keep = to_number(k, v);
+    else if (k == "keep_opponent") c.portfolio.keep_opponent = to_number(k, v);
     else if (k == "stability") c.portfolio.stability = to_number(k, v);
     else if (k == "infer") c.portfolio.infer_opponent = to_int(k, v) != 0;
     else if (k == "per_squad") c.portfolio.per_squad = to_int(k, v) != 0;
@@ -106,7 +107,7 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
     else
       throw InvalidArgument(fmt::format("spec '{}': unknown key '{}' (threads, seed, c, eps, horizon, max_depth, parallel, "
                                         "policy, playouts, final, depth, children, tt_bits, playout_frames, combat, retreat, actions, keep, scripts, "
-                                        "raid_margin, engage_margin, stability, infer, per_squad)",
+                                        "raid_margin, engage_margin, stability, infer, per_squad, keep_opponent)",
                                         spec, k));
   }
 }

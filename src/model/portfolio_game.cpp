@@ -11,6 +11,8 @@ namespace staralgo::model {
 void PortfolioParams::validate() const {
   scripts.validate();
   if (!(keep >= 0 && keep <= 1)) throw InvalidArgument(fmt::format("PortfolioParams.keep = {}: must be in [0, 1]", keep));
+  if (!(keep_opponent >= 0 && keep_opponent <= 1))
+    throw InvalidArgument(fmt::format("PortfolioParams.keep_opponent = {}: must be in [0, 1]", keep_opponent));
   if (!(stability >= 0 && stability <= 10))
     throw InvalidArgument(fmt::format("PortfolioParams.stability = {}: must be in [0, 10]", stability));
 }
@@ -43,9 +45,15 @@ void PortfolioGame::sample_uniform(const Moves& m, Rng& rng, Move& out) const no
   decode(m, m.n > 0 ? rng.below(static_cast<std::uint64_t>(m.n)) : 0, out);
 }
 
+Script PortfolioGame::playout_script(const State& s, const Squad& q) const noexcept {
+  const auto current = static_cast<Script>(s.group(q.members[0]).script);
+  return current == Script::kNone && q.player == Player::kMin ? Script::kHold : current;
+}
+
 void PortfolioGame::sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept {
-  if (m.squad.n > 0 && rng.uniform() < params_.keep) {
-    const int o = option_of(m, static_cast<Script>(s.group(m.squad.members[0]).script));
+  const double keep = m.player == Player::kMin ? params_.keep_opponent : params_.keep;
+  if (m.squad.n > 0 && rng.uniform() < keep) {
+    const int o = option_of(m, playout_script(s, m.squad));
     if (o >= 0) {
       decode(m, static_cast<std::uint64_t>(o), out);
       return;
@@ -61,9 +69,10 @@ void PortfolioGame::playout_step(State& s, Player p, Moves& buf, Rng& rng) const
     buf.n = 0;
     return;
   }
-  const auto current = static_cast<Script>(s.group(buf.squad.members[0]).script);
+  const Script current = playout_script(s, buf.squad);
+  const double keep = p == Player::kMin ? params_.keep_opponent : params_.keep;
   Move mv;
-  if (current != Script::kNone && rng.uniform() < params_.keep &&
+  if (current != Script::kNone && rng.uniform() < keep &&
       portfolio_.option_for(s, buf.squad, current, buf.option[0], buf.actions)) {
     buf.n = 1;
     decode(buf, 0, mv);

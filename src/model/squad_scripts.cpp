@@ -180,6 +180,9 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
     return false;
   };
   auto fall_back = [&] {
+    // Already home (own buildings, no enemies): stay, instead of walking between two bases.
+    for (int k = 0; k < sit.n; ++k)
+      if (sit.region[k] == q.region && (sit.flags[k] & Situation::kOwnBuilding) && !(sit.flags[k] & Situation::kEnemy)) return q.region;
     RegionId r = nearest([&](int k) { return sit.region[k] != q.region && (sit.flags[k] & Situation::kOwnBuilding) && !(sit.flags[k] & Situation::kEnemy); });
     if (r == kNoRegion)
       r = nearest([&](int k) { return sit.region[k] != q.region && (sit.flags[k] & Situation::kOwnMobile) && !(sit.flags[k] & Situation::kEnemy); });

@@ -7,7 +7,6 @@
 #include <exception>
 #include <mutex>
 #include <thread>
-#include <unordered_map>
 
 #include "root_state.h"
 #include "staralgo/core/error.h"
@@ -31,6 +30,8 @@ void PlannerConfig::validate() const {
   mctscd.validate();
   negamax.validate();
   portfolio.validate();
+  if (horizon && (*horizon < 1 || *horizon > 24 * 3600))
+    throw InvalidArgument(fmt::format("PlannerConfig.horizon = {}: must be in 1..86400 frames", *horizon));
   model.validate();
 }
 
@@ -48,28 +49,41 @@ struct Planner::Impl {
   std::unique_ptr<model::RtsGame> game;
   std::unique_ptr<Strategy> strategy;
   Decision decision;  // reused buffer
-  // Plan stability: the squad script each squad followed in the last plan, by squad id.
-  std::unordered_map<int, std::uint8_t> squad_scripts;
+  // Plan stability: the script each squad followed in the last plan, with the squad's main type
+  // and the region its order leads to. Found again by squad id when the type and place still
+  // fit, else by (type, region): the squad may have been renumbered (the arena numbers squads
+  // by group index) or merged.
+  struct Remembered {
+    int squad = 0;
+    UnitTypeId type = 0;
+    RegionId from = kNoRegion, to = kNoRegion;
+    std::uint8_t script = 0;
+  };
+  std::vector<Remembered> remembered;
 
-  // Gives each squad's group the script the squad followed last time (groups shared by several
-  // squads take the first squad's).
   void recall_scripts(RootState& root) const {
-    if (squad_scripts.empty()) return;
+    if (remembered.empty()) return;
     for (const SquadLink& l : root.squads) {
-      const auto it = squad_scripts.find(l.id);
-      const int g = it == squad_scripts.end() ? -1 : main_group(root.state, l);
-      if (g >= 0 && root.state.group(g).script == 0) root.state.group(g).script = it->second;
+      const int g = main_group(root.state, l);
+      if (g < 0 || root.state.group(g).script != 0) continue;
+      const Remembered* hit = nullptr;
+      for (const Remembered& r : remembered)
+        if (r.squad == l.id && r.type == l.type && (r.from == l.region || r.to == l.region)) hit = &r;
+      for (std::size_t k = 0; k < remembered.size() && !hit; ++k)
+        if (remembered[k].type == l.type && remembered[k].to == l.region) hit = &remembered[k];
+      if (hit) root.state.group(g).script = hit->script;
     }
   }
-  void remember_scripts(const RootState& root, const Decision& d) {
-    squad_scripts.clear();
-    for (const SquadLink& l : root.squads) {
+  void remember_scripts(const RootState& root, const Decision& d, const std::vector<SquadOrder>& orders) {
+    remembered.clear();
+    for (std::size_t i = 0; i < root.squads.size() && i < orders.size(); ++i) {
+      const SquadLink& l = root.squads[i];
       const int g = main_group(root.state, l);
       if (g < 0) continue;
       std::uint8_t sc = root.state.group(g).script;  // committed squads keep theirs
       for (int k = 0; k < d.n_actions; ++k)
         if (d.actions[k].group == g) sc = d.scripts[k];
-      if (sc) squad_scripts[l.id] = sc;
+      if (sc) remembered.push_back({l.id, l.type, l.region, orders[i].target_region, sc});
     }
   }
 
@@ -218,7 +232,6 @@ Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
   im.recall_scripts(root);
   if (root.state.has_ready(Player::kMax) && !im.model->terminal(root.state)) {
     im.strategy->decide(root.state, budget, *im.executor, im.decision);
-    im.remember_scripts(root, im.decision);
   } else {
     im.decision.has_move = false;  // every squad is committed (or the game is decided): nothing to choose
     im.decision.n_actions = 0;
@@ -227,6 +240,7 @@ Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
     im.decision.n_options = 0;
   }
   Plan p = im.make_plan(root, im.decision);
+  if (im.decision.has_move) im.remember_scripts(root, im.decision, p.orders);
   p.stats.elapsed_us = (now_ns() - t0) / 1000;
   return p;
 }

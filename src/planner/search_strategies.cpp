@@ -304,6 +304,7 @@ std::unique_ptr<Strategy> make_mctscd(const StrategyContext& c) {
   p.seed = c.config.seed;
   const bool scripts = c.config.actions == ActionSpace::kScripts;
   p.tree_policy = c.config.tree_policy.value_or(scripts ? search::TreePolicy::kUcb1 : p.tree_policy);
+  p.horizon_frames = c.config.horizon.value_or(scripts ? Frame{1440} : p.horizon_frames);
   if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p);
   return std::make_unique<MctscdStrategy>(c.game, p);
 }

@@ -46,11 +46,14 @@ struct ScriptMove {
 
 struct PortfolioParams {
   ScriptParams scripts;
-  double keep = 0.8;  ///< playouts: probability that a ready squad keeps its script
+  double keep = 0.8;  ///< playouts: probability that a ready squad of kMax keeps its script
+  /// Playouts: the same for kMin's squads; an opponent squad with no script yet holds. 1: the
+  /// opponent goes on doing what it is seen doing (the tree still searches its options).
+  double keep_opponent = 1.0;
   /// Plan stability: a squad switches from the script it follows (hold when none) only to an
   /// option whose mean beats it by this many standard errors of the difference (0: always the
   /// search's choice).
-  double stability = 1.0;
+  double stability = 2.0;
   /// The opponent's scripts at the root come from its observed orders (infer_scripts); false:
   /// drawn uniformly in the playouts.
   bool infer_opponent = true;
@@ -114,6 +117,9 @@ class PortfolioGame {
   static int option_of(const Moves& m, Script script) noexcept;
 
  private:
+  /// The script a squad follows in playouts (an opponent squad without one holds).
+  Script playout_script(const State& s, const Squad& q) const noexcept;
+
   RtsGame base_;
   ScriptPortfolio portfolio_;
   PortfolioParams params_;

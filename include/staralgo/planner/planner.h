@@ -48,6 +48,10 @@ struct PlannerConfig {
   model::PortfolioParams portfolio;  ///< the scripts and the playout's keep probability
   /// MCTSCD's tree policy; unset: UCB1 over scripts, mctscd.tree_policy (informed) over orders.
   std::optional<search::TreePolicy> tree_policy;
+  /// MCTSCD's playout horizon in frames; unset: 1,440 (1 min) over scripts, mctscd.horizon_frames
+  /// (2,880) over orders. Scripts reach their fights sooner than the prior's random orders, and
+  /// a shorter horizon measured stronger (docs/results.md).
+  std::optional<Frame> horizon;
   search::MctscdParams mctscd;       ///< tree policy, parallel mode... (threads and seed: below)
   search::NegamaxParams negamax;
   int classic_depth = 2;             ///< negamax-classic's fixed depth (1..6; it has no pruning)
