@@ -202,13 +202,13 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
       int best = -1;
       double total = 0;
       for (int k = 0; k < sit.n; ++k) {
-        total += sit.own_pool[k];
+        total += static_cast<double>(sit.own_pool[k]);
         if ((sit.flags[k] & Situation::kOwnMobile) && !(sit.flags[k] & Situation::kEnemy) &&
             distance(q.flyer, q.region, sit.region[k]) < kUnreachable && (best < 0 || sit.own_pool[k] > sit.own_pool[best]))
           best = k;
       }
       if (best < 0) return q.region;
-      if (sit.region[best] != q.region || sit.own_pool[best] < 0.7 * total) return sit.region[best];
+      if (sit.region[best] != q.region || static_cast<double>(sit.own_pool[best]) < 0.7 * total) return sit.region[best];
       const RegionId strike = nearest([&](int k) { return hurtable(k) && ratio_at(s, q, sit.region[k]) >= params_.raid_margin; });
       return strike == kNoRegion ? q.region : strike;
     }

@@ -183,6 +183,7 @@ struct Planner::Impl {
     try {
       double slice = config.async_slice_ms;
       auto d = std::make_unique<Decision>();
+      recall_scripts(root);  // the remembered scripts are the worker's while it runs
       for (;;) {
         {
           std::lock_guard lk(mu);
@@ -191,11 +192,13 @@ struct Planner::Impl {
             root = std::move(*pending);
             pending.reset();
             slice = config.async_slice_ms;
+            recall_scripts(root);
           }
         }
         const std::int64_t t0 = now_ns();
         strategy->decide(root.state, SearchBudget::millis(slice), *executor, *d);
         Plan p = make_plan(root, *d);
+        if (d->has_move) remember_scripts(root, *d, p.orders);
         p.stats.elapsed_us = (now_ns() - t0) / 1000;
         {
           std::lock_guard lk(mu);

@@ -533,8 +533,8 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   int best = -1;
   for (int k = 0; k < ne && result.n_children < MctscdResult<G>::kMaxChildren; ++k)
   {
-    const double n = static_cast<double>(entries[k].visits), mean = n > 0 ? entries[k].sum / n : 0.0;
-    const double var = n > 1 ? std::max(0.0, (entries[k].sq_sum - n * mean * mean) / (n - 1)) : 1.0;
+    const double nk = static_cast<double>(entries[k].visits), mean = nk > 0 ? entries[k].sum / nk : 0.0;
+    const double var = nk > 1 ? std::max(0.0, (entries[k].sq_sum - nk * mean * mean) / (nk - 1)) : 1.0;
     result.children[result.n_children++] = {entries[k].hash, entries[k].visits, mean, std::sqrt(var)};
   }
   for (int k = 0; k < ne; ++k) {

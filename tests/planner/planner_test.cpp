@@ -18,6 +18,13 @@ namespace {
 
 using test_util::make_config;
 
+SquadObservation squad(int id, std::vector<UnitObservation> units) {
+  SquadObservation q;
+  q.id = id;
+  q.units = std::move(units);
+  return q;
+}
+
 UnitObservation unit(const char* type, int count, RegionId r) {
   UnitObservation u;
   u.type = type;
@@ -30,9 +37,9 @@ UnitObservation unit(const char* type, int count, RegionId r) {
 Snapshot skirmish() {
   Snapshot s;
   s.frame = 1000;
-  s.squads.push_back({7, {unit("Terran_Marine", 10, 1), unit("Terran_Medic", 2, 1)}});
-  s.squads.push_back({3, {unit("Terran_Vulture", 4, 5)}});
-  s.squads.push_back({9, {unit("Terran_Wraith", 2, 0)}});
+  s.squads.push_back(squad(7, {unit("Terran_Marine", 10, 1), unit("Terran_Medic", 2, 1)}));
+  s.squads.push_back(squad(3, {unit("Terran_Vulture", 4, 5)}));
+  s.squads.push_back(squad(9, {unit("Terran_Wraith", 2, 0)}));
   s.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
   s.enemies.push_back(unit("Protoss_Zealot", 4, 5));
   s.enemies.push_back(unit("Protoss_Dragoon", 3, 10));
@@ -141,8 +148,8 @@ TEST(Planner, TwoThreadsGiveALegalPlanInBothModes) {
 TEST(Planner, SquadFollowsItsLargestGroupAndSharedGroupsShareOrders) {
   Snapshot s = skirmish();
   s.squads.clear();
-  s.squads.push_back({1, {unit("Terran_Marine", 3, 2), unit("Terran_Marine", 5, 4)}});  // follows region 4
-  s.squads.push_back({2, {unit("Terran_Marine", 2, 4)}});                               // shares region 4's group
+  s.squads.push_back(squad(1, {unit("Terran_Marine", 3, 2), unit("Terran_Marine", 5, 4)}));  // follows region 4
+  s.squads.push_back(squad(2, {unit("Terran_Marine", 2, 4)}));                               // shares region 4's group
   Planner p(test::grid_graph());
   const Plan plan = p.plan(s, SearchBudget::capped(200));
   ASSERT_EQ(plan.orders.size(), 2u);
@@ -168,7 +175,7 @@ TEST(Planner, EmptyArmiesGiveDocumentedPlans) {
   }
 
   Snapshot empty_squad = skirmish();
-  empty_squad.squads.push_back({11, {}});
+  empty_squad.squads.push_back(squad(11, {}));
   const Plan e = p.plan(empty_squad, SearchBudget::capped(50));
   ASSERT_EQ(e.orders.size(), 4u);
   EXPECT_EQ(e.orders[3].squad, 11);
@@ -181,7 +188,7 @@ TEST(Planner, PositionsMapToRegionsAndNonPlannableUnitsAreCounted) {
   UnitObservation u;
   u.type_id = 0;  // Terran_Marine by id
   u.position = Position{2512.0f, 520.0f};  // region 2's centre is (2512, 512)
-  s.squads.push_back({20, {u}});
+  s.squads.push_back(squad(20, {u}));
   UnitObservation mine;
   mine.type = "Terran_Vulture_Spider_Mine";
   mine.region = 3;
@@ -243,7 +250,7 @@ TEST(Planner, BadSnapshotsAreNamedErrors) {
   for (int r = 0; r < 16; ++r)
     for (const char* t : {"Terran_Marine", "Terran_Firebat", "Terran_Ghost", "Terran_Goliath", "Terran_Vulture", "Terran_Wraith",
                           "Terran_Medic", "Terran_Valkyrie", "Terran_Battlecruiser"})
-      big.squads.push_back({100 + r * 10 + static_cast<int>(big.squads.size()), {unit(t, 1, static_cast<RegionId>(r))}});
+      big.squads.push_back(squad(100 + r * 10 + static_cast<int>(big.squads.size()), {unit(t, 1, static_cast<RegionId>(r))}));
   expect_error<CapacityError>([&] { p.plan(big, SearchBudget::capped(10)); }, "at most 128");
 }
 
