@@ -71,7 +71,7 @@ void apply_spec(const std::string& spec, planner::PlannerConfig& c) {
       (c.algorithm == "negamax-classic" ? c.classic_depth : c.negamax.max_depth) = to_int(k, v);
     } else if (k == "children") c.negamax.max_children = to_int(k, v);
     else if (k == "tt_bits") c.negamax.tt_bits = to_int(k, v);
-    else if (k == "playout_frames") c.negamax.playout_frames = to_int(k, v);
+    else if (k == "playout_frames") c.leaf_playout = c.negamax.playout_frames = to_int(k, v);
     else if (k == "combat") {
       if (v == "sustained") c.model.combat = model::CombatModelKind::kSustained;
       else if (v == "decreased") c.model.combat = model::CombatModelKind::kDecreased;

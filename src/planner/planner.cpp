@@ -32,6 +32,8 @@ void PlannerConfig::validate() const {
   portfolio.validate();
   if (horizon && (*horizon < 1 || *horizon > 24 * 3600))
     throw InvalidArgument(fmt::format("PlannerConfig.horizon = {}: must be in 1..86400 frames", *horizon));
+  if (leaf_playout && (*leaf_playout < 0 || *leaf_playout > 24 * 3600))
+    throw InvalidArgument(fmt::format("PlannerConfig.leaf_playout = {}: must be in 0..86400 frames", *leaf_playout));
   model.validate();
 }
 

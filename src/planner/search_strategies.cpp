@@ -312,7 +312,9 @@ std::unique_ptr<Strategy> make_mctscd(const StrategyContext& c) {
 std::unique_ptr<Strategy> make_negamax(const StrategyContext& c) {
   search::NegamaxParams p = c.config.negamax;
   p.seed = c.config.seed;
-  if (c.config.actions == ActionSpace::kScripts) return std::make_unique<PortfolioNegamaxStrategy>(c, p);
+  const bool scripts = c.config.actions == ActionSpace::kScripts;
+  p.playout_frames = c.config.leaf_playout.value_or(scripts ? Frame{720} : p.playout_frames);
+  if (scripts) return std::make_unique<PortfolioNegamaxStrategy>(c, p);
   return std::make_unique<NegamaxStrategy>(c.game, p);
 }
 

@@ -52,6 +52,9 @@ struct PlannerConfig {
   /// (2,880) over orders. Scripts reach their fights sooner than the prior's random orders, and
   /// a shorter horizon measured stronger (docs/results.md).
   std::optional<Frame> horizon;
+  /// Negamax's scripted playout before a leaf is evaluated; unset: 720 frames over scripts
+  /// (measured stronger than static leaves, results.md), negamax.playout_frames (0) over orders.
+  std::optional<Frame> leaf_playout;
   search::MctscdParams mctscd;       ///< tree policy, parallel mode... (threads and seed: below)
   search::NegamaxParams negamax;
   int classic_depth = 2;             ///< negamax-classic's fixed depth (1..6; it has no pruning)
