@@ -77,17 +77,17 @@ using model::PortfolioGame;
 // Plays kMax's squads at the root frame: `pick(state, choices, move)` chooses each squad's
 // option (a squad with one option takes it), then reads the orders every ready group got.
 template <class Pick>
-void decide_squads(const PortfolioGame& game, const model::GameState& root, Decision& out, Pick&& pick) noexcept {
+void decide_squads(const PortfolioGame& game, const model::GameState& root, model::SquadChoices& choices, Decision& out,
+                   Pick&& pick) noexcept {
   model::GameState s = root;
-  auto choices = std::make_unique<model::SquadChoices>();  // 4 KB; once per call
   model::ScriptMove mv;
   for (int guard = 0; guard < model::kMaxGroups; ++guard) {
     if (game.terminal(s) || game.to_move(s) != Player::kMax || s.frame() != root.frame()) break;
-    game.moves(s, Player::kMax, *choices);
-    if (choices->n == 0) break;
-    if (choices->n == 1) game.decode(*choices, 0, mv);
-    else pick(s, *choices, mv);
-    game.apply(s, *choices, mv);
+    game.moves(s, Player::kMax, choices);
+    if (choices.n == 0) break;
+    if (choices.n == 1) game.decode(choices, 0, mv);
+    else pick(s, choices, mv);
+    game.apply(s, choices, mv);
   }
   out.n_actions = 0;
   for (int g = 0; g < root.size(); ++g) {
@@ -148,7 +148,7 @@ class PortfolioMctscdStrategy final : public Strategy {
     keep_previous(root, r);
     int next = 0;
     // The searched line decides the squads it covers; the rest keep their script (or hold).
-    decide_squads(game_, root, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+    decide_squads(game_, root, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
       const int o = next < r.line_length ? find_option(ch, r.line[next]) : -1;
       if (o >= 0) {
         ++next;
@@ -174,7 +174,7 @@ class PortfolioMctscdStrategy final : public Strategy {
     bool first = true;
     const std::int64_t t0 = now_ns();
     out.n_options = 0;
-    decide_squads(game_, start, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+    decide_squads(game_, start, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
       auto r = engine_.search(s, slice(budget, squads_left(s)), executor);
       keep_previous(s, r);
       const int o = r.line_length > 0 ? find_option(ch, r.line[0]) : -1;
@@ -253,6 +253,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   }
 
   PortfolioGame game_;
+  model::SquadChoices choices_;  // the root's squads, one at a time (4 KB: a member, not a local)
   search::Mctscd<PortfolioGame> engine_;
   double stability_;
   bool infer_;
@@ -271,7 +272,7 @@ class PortfolioNegamaxStrategy final : public Strategy {
     const std::int64_t t0 = now_ns();
     model::GameState start = root;
     if (c_infer_) game_.infer_scripts(start, Player::kMin);
-    decide_squads(game_, start, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+    decide_squads(game_, start, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
       auto r = engine_.search(s, slice(budget, squads_left(s)));
       const int o = r.has_move ? find_option(ch, r.move) : -1;
       if (o >= 0) game_.decode(ch, static_cast<std::uint64_t>(o), mv);
@@ -291,6 +292,7 @@ class PortfolioNegamaxStrategy final : public Strategy {
 
  private:
   PortfolioGame game_;
+  model::SquadChoices choices_;
   search::Negamax<PortfolioGame> engine_;
   bool anytime_;
   bool c_infer_;
