@@ -80,27 +80,40 @@ float ScriptPortfolio::distance(bool flyer, RegionId a, RegionId b) const noexce
   return flyer ? model_->graph().air_distance(a, b) : model_->graph().ground_distance(a, b);
 }
 
-void ScriptPortfolio::next_squad(const GameState& s, Player p, Squad& out) const noexcept {
-  out.player = p;
-  out.n = 0;
-  // Clusters of ready groups by (region, flyer); the one with the most hit points decides first.
+namespace {
+// Ready groups of `p` clustered by (region, flyer), with their summed hit points.
+struct Clusters {
   RegionId region[kMaxGroups];
   bool flyer[kMaxGroups];
   double pool[kMaxGroups];
-  int nc = 0, best = -1;
-  const Frame now = s.frame();
-  for (const Group& g : s.groups()) {
-    if (g.player != p || g.is_building() || g.end > now || g.count == 0) continue;
-    int k = 0;
-    while (k < nc && !(region[k] == g.region && flyer[k] == g.is_flyer())) ++k;
-    if (k == nc) region[nc] = g.region, flyer[nc] = g.is_flyer(), pool[nc++] = 0;
-    pool[k] += hp_to_points(g.hp) * g.count;
+  int n = 0;
+  Clusters(const GameState& s, Player p) noexcept {
+    const Frame now = s.frame();
+    for (const Group& g : s.groups()) {
+      if (g.player != p || g.is_building() || g.end > now || g.count == 0) continue;
+      int k = 0;
+      while (k < n && !(region[k] == g.region && flyer[k] == g.is_flyer())) ++k;
+      if (k == n) region[n] = g.region, flyer[n] = g.is_flyer(), pool[n++] = 0;
+      pool[k] += hp_to_points(g.hp) * g.count;
+    }
   }
-  for (int k = 0; k < nc; ++k)
-    if (best < 0 || pool[k] > pool[best]) best = k;
+};
+}  // namespace
+
+int ScriptPortfolio::ready_squads(const GameState& s, Player p) noexcept { return Clusters(s, p).n; }
+
+void ScriptPortfolio::next_squad(const GameState& s, Player p, Squad& out) const noexcept {
+  out.player = p;
+  out.n = 0;
+  // The cluster with the most hit points decides first.
+  const Clusters c(s, p);
+  const Frame now = s.frame();
+  int best = -1;
+  for (int k = 0; k < c.n; ++k)
+    if (best < 0 || c.pool[k] > c.pool[best]) best = k;
   if (best < 0) return;
-  out.region = region[best];
-  out.flyer = flyer[best];
+  out.region = c.region[best];
+  out.flyer = c.flyer[best];
   for (int i = 0; i < s.size(); ++i) {
     const Group& g = s.group(i);
     if (g.player == p && !g.is_building() && g.end <= now && g.count > 0 && g.region == out.region && g.is_flyer() == out.flyer)
@@ -227,8 +240,7 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
   return kNoRegion;
 }
 
-Action ScriptPortfolio::action_for(const GameState&, const Group& g, const Action* legal, int n_legal, bool fight,
-                                   RegionId goal) const noexcept {
+Action ScriptPortfolio::action_for(const Group& g, const Action* legal, int n_legal, bool fight, RegionId goal) const noexcept {
   bool contact = false;
   for (int a = 0; a < n_legal; ++a) contact |= legal[a].order == Order::kAttack || legal[a].order == Order::kRetreat;
   if (contact) {
@@ -262,7 +274,7 @@ bool ScriptPortfolio::option_for(const GameState& s, const Squad& q, Script scri
   for (int m = 0; m < q.n; ++m) {
     Action buf[kMaxActionsPerGroup];
     const int k = model_->legal_actions(s, q.members[m], buf);
-    actions[m] = action_for(s, s.group(q.members[m]), buf, k, fight, goal);
+    actions[m] = action_for(s.group(q.members[m]), buf, k, fight, goal);
   }
   out = ScriptOption{script, fight, goal, static_cast<std::uint8_t>(1u << sc)};
   return true;
@@ -286,11 +298,11 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
     Action* mine = actions + n * q.n;
     for (int m = 0; m < q.n; ++m) {
       if (m < kKept) {
-        mine[m] = action_for(s, s.group(q.members[m]), legal[m], n_legal[m], fight, goal);
+        mine[m] = action_for(s.group(q.members[m]), legal[m], n_legal[m], fight, goal);
       } else {
         Action buf[kMaxActionsPerGroup];
         const int k = model_->legal_actions(s, q.members[m], buf);
-        mine[m] = action_for(s, s.group(q.members[m]), buf, k, fight, goal);
+        mine[m] = action_for(s.group(q.members[m]), buf, k, fight, goal);
       }
     }
     // The same actions as an earlier option: that option stands for this script too.

@@ -103,25 +103,11 @@ void decide_squads(const PortfolioGame& game, const model::GameState& root, mode
 // The move of `choices` that means the same as `want` (-1 when none does).
 int find_option(const model::SquadChoices& choices, const model::ScriptMove& want) noexcept {
   for (int o = 0; o < choices.n; ++o)
-    if (choices.option[o].script == want.option.script && choices.option[o].fight == want.option.fight &&
-        choices.option[o].goal == want.option.goal)
-      return o;
+    if (model::ScriptMove{static_cast<std::uint8_t>(o), choices.option[o]} == want) return o;
   return -1;
 }
 
-// Ready squads of kMax: distinct (region, flyer) among its ready groups.
-int squads_left(const model::GameState& s) noexcept {
-  RegionId seen[model::kMaxGroups];
-  bool fly[model::kMaxGroups];
-  int n = 0;
-  for (const model::Group& g : s.groups()) {
-    if (g.player != Player::kMax || g.is_building() || g.end > s.frame()) continue;
-    int k = 0;
-    while (k < n && !(seen[k] == g.region && fly[k] == g.is_flyer())) ++k;
-    if (k == n) seen[n] = g.region, fly[n++] = g.is_flyer();
-  }
-  return n;
-}
+int squads_left(const model::GameState& s) noexcept { return model::ScriptPortfolio::ready_squads(s, Player::kMax); }
 
 // The share of what is left of `budget` for one of `left` squads.
 SearchBudget slice(const SearchBudget& budget, int left) noexcept {

@@ -73,6 +73,8 @@ class ScriptPortfolio {
   const ForwardModel& model() const noexcept { return *model_; }
   const ScriptParams& params() const noexcept { return params_; }
 
+  /// How many squads of `p` are ready (distinct region and movement class among its ready groups).
+  static int ready_squads(const GameState& s, Player p) noexcept;
   /// The ready squad of `p` holding the most hit points (n == 0 when p has no ready group).
   void next_squad(const GameState& s, Player p, Squad& out) const noexcept;
   /// The distinct options of squad `q`, hold first; fills `actions[o * q.n + m]` with member
@@ -93,8 +95,7 @@ class ScriptPortfolio {
   struct Situation;
   void situation(const GameState& s, Player p, Situation& out) const noexcept;
   float distance(bool flyer, RegionId a, RegionId b) const noexcept;
-  Action action_for(const GameState& s, const Group& g, const Action* legal, int n_legal, bool fight,
-                    RegionId goal) const noexcept;
+  Action action_for(const Group& g, const Action* legal, int n_legal, bool fight, RegionId goal) const noexcept;
   RegionId goal_of(Script sc, const GameState& s, const Squad& q, const Situation& sit, bool& fight) const noexcept;
   double ratio_at(const GameState& s, const Squad& q, RegionId r) const noexcept;
 
