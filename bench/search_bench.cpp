@@ -45,6 +45,7 @@ using Engine = search::Mctscd<model::RtsGame>;
 int g_rounds = 7;
 double g_slice_ms = 300;  // one measurement
 int g_deadline_calls = 1000;
+bool g_deadline_only = false;
 
 struct Ratio {
   double median = 0, lo = 0, hi = 0;
@@ -261,12 +262,18 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) g_rounds = 3, g_slice_ms = 100, g_deadline_calls = 300;
     else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) g_rounds = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--deadline-only")) g_deadline_only = true;
   }
   try {
     Problem& small = small_problem();
     Problem& mid = mid_problem();
     fmt::print("| measure | value |\n|---|---|\n");
     fmt::print("| machine | {} hardware threads; {} rounds of {} ms |\n", std::thread::hardware_concurrency(), g_rounds, g_slice_ms);
+    if (g_deadline_only) {  // the stopper's before/after comparison (docs/benchmarks.md)
+      deadline_section(mid, 1, false);
+      deadline_section(mid, 1, true);
+      return 0;
+    }
     parallel_section(mid);
     per_call_section(mid);
     deadline_section(mid, 1, false);

@@ -70,7 +70,11 @@ endif()
 # ---- planner: the bot-facing API, scenarios and the arena -------------------------------------
 add_library(staralgo_planner STATIC
   planner/root_state.cpp
-  planner/search_strategies.cpp
+  planner/algorithm_registry.cpp
+  planner/strategy.cpp
+  planner/search_instances.cpp
+  planner/mctscd_strategy.cpp
+  planner/negamax_strategy.cpp
   planner/scripted_strategies.cpp
   planner/planner.cpp
   planner/scenario.cpp

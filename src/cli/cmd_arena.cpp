@@ -10,7 +10,7 @@
 
 #include "commands.h"
 #include "map_source.h"
-#include "planner_options.h"
+#include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/core/clock.h"
 #include "staralgo/core/error.h"
 #include "staralgo/planner/arena.h"
@@ -55,8 +55,8 @@ int run_arena(const ArenaOptions& o) {
   mp.games = o.games;
   mp.jobs = o.jobs;
   planner::PlannerConfig a, b;
-  apply_spec(o.a, a);
-  apply_spec(o.b, b);
+  a.algorithm = o.a;
+  b.algorithm = o.b;
   if (o.threads > 0) a.threads = b.threads = o.threads;
   planner::ArenaConfig cfg;
   cfg.budget_ms = o.budget_ms;
@@ -152,8 +152,8 @@ Command register_arena(CLI::App& app) {
   auto* sub = app.add_subcommand("arena", "Play games between two planners on the abstract model");
   sub->add_option("--scenario", o->scenarios, "Scenario JSON (repeat for several; games cycle through them)")->required();
   sub->add_option("--map", o->map, "Map for a single scenario (default: the scenario's own)");
-  sub->add_option("--a", o->a, "Player A: algo[:key=value,...]");
-  sub->add_option("--b", o->b, "Player B: algo[:key=value,...]");
+  sub->add_option("--a", o->a, "Player A: name[:key=value,...] ('staralgo algorithms' lists the keys)");
+  sub->add_option("--b", o->b, "Player B: name[:key=value,...]");
   sub->add_option("--games", o->games, "Games (sides alternate; pairs share a seed)")->check(CLI::Range(1, 100000));
   sub->add_option("--budget-ms", o->budget_ms, "Budget per planner call in ms (0: iteration caps only)");
   sub->add_option("--budget-ms-b", o->budget_b_ms, "Player B's budget when it differs from A's");

@@ -7,7 +7,7 @@
 
 #include "commands.h"
 #include "map_source.h"
-#include "planner_options.h"
+#include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/core/error.h"
 #include "staralgo/model/unit_catalog.h"
 #include "staralgo/planner/planner.h"
@@ -40,9 +40,10 @@ int run_plan(const PlanOptions& o) {
   const MapSource map = load_map_source(pick_map(o.map, o.scenario));
   const planner::Scenario sc = planner::load_scenario(o.scenario, map.graph);
   planner::PlannerConfig cfg;
-  apply_spec(o.algo, cfg);
+  cfg.algorithm = o.algo;
+  // --parallel is a shorthand for the spec key (an algorithm without it is told so).
+  if (!o.parallel.empty()) cfg.algorithm += (cfg.algorithm.find(':') == std::string::npos ? ":" : ",") + ("parallel=" + o.parallel);
   if (o.threads > 0) cfg.threads = o.threads;
-  if (!o.parallel.empty()) cfg.mctscd.parallel = parse_parallel(o.parallel);
   if (o.seed >= 0) cfg.seed = static_cast<std::uint64_t>(o.seed);
   if (!(o.budget_ms > 0) && o.iterations == 0) throw InvalidArgument("--budget-ms must be > 0 (or give --iterations)");
   planner::Planner p(map.graph, cfg);
@@ -121,8 +122,7 @@ Command register_plan(CLI::App& app) {
   auto* sub = app.add_subcommand("plan", "Plan one frame for a scenario through the Planner API");
   sub->add_option("--scenario", o->scenario, "Scenario JSON (docs/formats.md)")->required();
   sub->add_option("--map", o->map, "Map: .map grid (analysed) or region-graph .json; default: the scenario's map");
-  sub->add_option("--algo", o->algo, "Algorithm spec algo[:key=value,...]: mctscd, negamax, negamax-classic, random, hold, "
-                                     "attack-nearest, simulate-retreat");
+  sub->add_option("--algo", o->algo, "Algorithm spec name[:key=value,...] ('staralgo algorithms' lists every algorithm and key)");
   sub->add_option("--budget-ms", o->budget_ms, "Wall-clock budget in ms (0: none, then --iterations is required)");
   sub->add_option("--iterations", o->iterations, "Iteration (MCTSCD) or node (Negamax) cap; deterministic with --seed");
   sub->add_option("--threads", o->threads, "Search workers (1..16)");

@@ -20,5 +20,6 @@ Command register_map(CLI::App& app);
 Command register_plan(CLI::App& app);
 Command register_arena(CLI::App& app);
 Command register_bench(CLI::App& app);
+Command register_algorithms(CLI::App& app);
 
 }  // namespace staralgo::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       staralgo::cli::register_plan(app),
       staralgo::cli::register_arena(app),
       staralgo::cli::register_bench(app),
+      staralgo::cli::register_algorithms(app),
   };
   try {
     app.parse(argc, argv);

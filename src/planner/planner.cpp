@@ -16,30 +16,33 @@
 
 namespace staralgo::planner {
 
+namespace {
+
+// The configuration a planner runs: the spec's planner keys applied over the config's fields.
+PlannerConfig resolve(const PlannerConfig& c, const AlgorithmSpec& spec) {
+  PlannerConfig r = c;
+  apply_planner_keys(spec, r);
+  r.algorithm = spec.to_string();
+  return r;
+}
+
+}  // namespace
+
 void PlannerConfig::validate() const {
-  if (!find_strategy(algorithm)) {
-    std::string known;
-    for (const auto& s : strategy_registry()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-    throw InvalidArgument(fmt::format("PlannerConfig.algorithm = '{}': unknown (known: {})", algorithm, known));
-  }
-  if (threads < 1 || threads > 16) throw InvalidArgument(fmt::format("PlannerConfig.threads = {}: must be in 1..16", threads));
-  if (classic_depth < 1 || classic_depth > 6)
-    throw InvalidArgument(fmt::format("PlannerConfig.classic_depth = {}: must be in 1..6", classic_depth));
+  const AlgorithmSpec spec = parse_algorithm_spec(algorithm);  // names the bad part of the spec
+  const PlannerConfig r = resolve(*this, spec);
+  if (r.threads < 1 || r.threads > 16) throw InvalidArgument(fmt::format("PlannerConfig.threads = {}: must be in 1..16", r.threads));
   if (!(async_slice_ms > 0 && async_slice_ms <= 10000))
     throw InvalidArgument(fmt::format("PlannerConfig.async_slice_ms = {}: must be in (0, 10000]", async_slice_ms));
-  mctscd.validate();
-  negamax.validate();
-  portfolio.validate();
-  if (horizon && (*horizon < 1 || *horizon > 24 * 3600))
-    throw InvalidArgument(fmt::format("PlannerConfig.horizon = {}: must be in 1..86400 frames", *horizon));
-  if (leaf_playout && (*leaf_playout < 0 || *leaf_playout > 24 * 3600))
-    throw InvalidArgument(fmt::format("PlannerConfig.leaf_playout = {}: must be in 0..86400 frames", *leaf_playout));
-  model.validate();
+  r.model.validate();
 }
 
 struct Planner::Impl {
   model::RegionGraph graph;
-  PlannerConfig config;
+  PlannerConfig config;   // as given
+  AlgorithmSpec spec;     // config.algorithm, checked
+  PlannerConfig run;      // resolved: the spec's planner keys applied
+  const Algorithm* algorithm = nullptr;
   const model::UnitCatalog& catalog;
   RegionLocator locate;
   std::unique_ptr<Executor> executor;
@@ -102,8 +105,11 @@ struct Planner::Impl {
   Impl(model::RegionGraph g, PlannerConfig c, const model::UnitCatalog& cat)
       : graph(std::move(g)), config(std::move(c)), catalog(cat) {
     config.validate();
+    spec = parse_algorithm_spec(config.algorithm);
+    run = resolve(config, spec);
+    algorithm = find_registered(spec.algorithm);
     if (graph.size() == 0) throw InvalidArgument("Planner: the region graph has no regions");
-    executor = sched::make_executor(config.threads, config.backend);
+    executor = sched::make_executor(run.threads, run.backend);
     // The forward model and strategy are built on the first snapshot, for its upgrades.
   }
   ~Impl() { stop_worker(); }
@@ -112,10 +118,10 @@ struct Planner::Impl {
     if (model && up == upgrades && prod == model->production()) return;
     strategy.reset();
     game.reset();
-    model = std::make_unique<model::ForwardModel>(catalog, graph, up, config.model, prod);
+    model = std::make_unique<model::ForwardModel>(catalog, graph, up, run.model, prod);
     upgrades = up;
     game = std::make_unique<model::RtsGame>(*model, eval);
-    strategy = find_strategy(config.algorithm)->make(StrategyContext{*game, eval, config});
+    strategy = algorithm->make(StrategyContext{*game, eval, run, spec});
   }
 
   RootState observe(const Snapshot& s) {
@@ -128,7 +134,7 @@ struct Planner::Impl {
 
   Plan make_plan(const RootState& root, const Decision& d) const {
     Plan p;
-    p.algorithm = config.algorithm;
+    p.algorithm = spec.algorithm;
     p.orders = orders_from(root, *model, d.has_move ? d.span() : std::span<const model::GroupAction>());
     for (int k = 0; k < d.n_options; ++k) {
       const Decision::Option& o = d.options[k];
@@ -323,14 +329,14 @@ const PlannerConfig& Planner::config() const noexcept { return impl_->config; }
 
 std::vector<std::string> Planner::algorithms() {
   std::vector<std::string> out;
-  for (const auto& s : strategy_registry()) out.emplace_back(s.name);
+  for (const AlgorithmInfo& a : algorithm_catalog()) out.push_back(a.name);
   return out;
 }
 
 std::string Planner::describe(const std::string& algorithm) {
-  const StrategyInfo* s = find_strategy(algorithm);
-  if (!s) throw InvalidArgument(fmt::format("unknown algorithm '{}'", algorithm));
-  return s->description;
+  const AlgorithmInfo* a = find_algorithm(algorithm);
+  if (!a) throw InvalidArgument(fmt::format("unknown algorithm '{}'", algorithm));
+  return a->description;
 }
 
 }  // namespace staralgo::planner

@@ -197,30 +197,29 @@ class SimulateRetreatStrategy final : public ScriptedStrategy {
   std::vector<std::pair<std::pair<RegionId, RegionId>, bool>> verdicts_;
 };
 
-}  // namespace
-
 std::unique_ptr<Strategy> make_random(const StrategyContext& c) { return std::make_unique<RandomStrategy>(c); }
 std::unique_ptr<Strategy> make_hold(const StrategyContext& c) { return std::make_unique<HoldStrategy>(c); }
 std::unique_ptr<Strategy> make_attack_nearest(const StrategyContext& c) { return std::make_unique<AttackNearestStrategy>(c); }
 std::unique_ptr<Strategy> make_simulate_retreat(const StrategyContext& c) { return std::make_unique<SimulateRetreatStrategy>(c); }
 
-const std::vector<StrategyInfo>& strategy_registry() {
-  static const std::vector<StrategyInfo> registry = {
-      {"mctscd", "Monte-Carlo tree search considering durations (anytime, root/tree parallel)", make_mctscd},
-      {"negamax", "iterative-deepening alpha-beta considering durations with a transposition table", make_negamax},
-      {"negamax-classic", "plain fixed-depth minimax (no pruning, no table), the original's intent", make_negamax_classic},
-      {"random", "every squad takes a uniformly random legal order", make_random},
-      {"hold", "every squad stays in its region (fights back when attacked)", make_hold},
-      {"attack-nearest", "every squad attacks the nearest region holding enemies", make_attack_nearest},
-      {"simulate-retreat", "simulate the squad's next fight; attack if it wins, else retreat home", make_simulate_retreat},
-  };
-  return registry;
-}
+}  // namespace
 
-const StrategyInfo* find_strategy(const std::string& name) noexcept {
-  for (const StrategyInfo& s : strategy_registry())
-    if (name == s.name) return &s;
-  return nullptr;
+// The scripts have no keys of their own (random draws with the planner's seed).
+const Algorithm& random_algorithm() {
+  static const Algorithm a{{"random", "every squad takes a uniformly random legal order", {}}, make_random};
+  return a;
+}
+const Algorithm& hold_algorithm() {
+  static const Algorithm a{{"hold", "every squad stays in its region (fights back when attacked)", {}}, make_hold};
+  return a;
+}
+const Algorithm& attack_nearest_algorithm() {
+  static const Algorithm a{{"attack-nearest", "every squad attacks the nearest region holding enemies", {}}, make_attack_nearest};
+  return a;
+}
+const Algorithm& simulate_retreat_algorithm() {
+  static const Algorithm a{{"simulate-retreat", "simulate the squad's next fight; attack if it wins, else retreat home", {}}, make_simulate_retreat};
+  return a;
 }
 
 }  // namespace staralgo::planner

@@ -1,11 +1,14 @@
 // Strategy: one planning algorithm behind the planner — a search (MCTSCD, Negamax) or a scripted
-// baseline — deciding kMax's joint action at a normalised root. The registry maps names to
-// factories; the planner owns one strategy per (algorithm, forward model).
+// baseline — deciding kMax's joint action at a normalised root. Each algorithm's file defines
+// its settings, their schema (param_schema.h) and its factory, and exposes them as an Algorithm;
+// algorithm_registry.cpp lists the algorithms. The planner owns one strategy per (spec, forward
+// model).
 #pragma once
 
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "staralgo/core/budget.h"
@@ -13,6 +16,7 @@
 #include "staralgo/model/action_generator.h"
 #include "staralgo/model/portfolio_game.h"
 #include "staralgo/model/rts_game.h"
+#include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/planner/planner.h"
 
 namespace staralgo::planner {
@@ -54,31 +58,36 @@ class Strategy {
   virtual bool restarts() const noexcept { return true; }
 };
 
-/// What a strategy is built from. The referenced objects outlive it.
+/// What a strategy is built from. The referenced objects outlive it. `config` is the resolved
+/// configuration (the spec's planner keys applied); `spec` is its checked algorithm spec.
 struct StrategyContext {
   const model::RtsGame& game;
   const model::Evaluation& eval;
   const PlannerConfig& config;
+  const AlgorithmSpec& spec;
 };
 
-struct StrategyInfo {
-  const char* name;
-  const char* description;
+/// A registered algorithm: what it says about itself, and how to build it.
+struct Algorithm {
+  AlgorithmInfo info;
   std::unique_ptr<Strategy> (*make)(const StrategyContext&);
 };
 
-/// Every registered strategy, in a fixed order.
-const std::vector<StrategyInfo>& strategy_registry();
+/// Every registered algorithm, in a fixed order (algorithm_registry.cpp).
+const std::vector<const Algorithm*>& algorithm_registry();
 /// nullptr when the name is unknown.
-const StrategyInfo* find_strategy(const std::string& name) noexcept;
+const Algorithm* find_registered(std::string_view name) noexcept;
 
-// Factories (search_strategies.cpp, scripted_strategies.cpp).
-std::unique_ptr<Strategy> make_mctscd(const StrategyContext&);
-std::unique_ptr<Strategy> make_negamax(const StrategyContext&);
-std::unique_ptr<Strategy> make_negamax_classic(const StrategyContext&);
-std::unique_ptr<Strategy> make_random(const StrategyContext&);
-std::unique_ptr<Strategy> make_hold(const StrategyContext&);
-std::unique_ptr<Strategy> make_attack_nearest(const StrategyContext&);
-std::unique_ptr<Strategy> make_simulate_retreat(const StrategyContext&);
+// Each algorithm's file defines its entry.
+const Algorithm& mctscd_algorithm();
+const Algorithm& negamax_algorithm();
+const Algorithm& negamax_classic_algorithm();
+const Algorithm& random_algorithm();
+const Algorithm& hold_algorithm();
+const Algorithm& attack_nearest_algorithm();
+const Algorithm& simulate_retreat_algorithm();
+
+/// The spec's planner keys (threads, seed, combat, retreat, convoy) applied to `config`.
+void apply_planner_keys(const AlgorithmSpec& spec, PlannerConfig& config);
 
 }  // namespace staralgo::planner

@@ -133,10 +133,10 @@ TEST(Planner, DeadlineIsHonouredLoosely) {
 }
 
 TEST(Planner, TwoThreadsGiveALegalPlanInBothModes) {
-  for (auto mode : {search::ParallelMode::kRoot, search::ParallelMode::kTree}) {
+  for (const char* spec : {"mctscd:parallel=root", "mctscd:parallel=tree"}) {
     PlannerConfig cfg;
     cfg.threads = 2;
-    cfg.mctscd.parallel = mode;
+    cfg.algorithm = spec;
     Planner p(test::grid_graph(), cfg);
     const Plan plan = p.plan(skirmish(), SearchBudget::capped(400));
     ASSERT_EQ(plan.orders.size(), 3u);
@@ -257,10 +257,64 @@ TEST(Planner, BadSnapshotsAreNamedErrors) {
 TEST(Planner, BadConfigurationsNameTheField) {
   expect_error<InvalidArgument>([] { Planner(test::grid_graph(), make_config([](PlannerConfig& c) { c.algorithm = "alphazero"; })); }, "alphazero");
   expect_error<InvalidArgument>([] { Planner(test::grid_graph(), make_config([](PlannerConfig& c) { c.threads = 0; })); }, "PlannerConfig.threads");
-  PlannerConfig c;
-  c.mctscd.exploration_c = -1;
-  expect_error<InvalidArgument>([&] { Planner(test::grid_graph(), c); }, "exploration_c");
+  expect_error<InvalidArgument>([] { Planner(test::grid_graph(), make_config([](PlannerConfig& c) { c.algorithm = "mctscd:c=-1"; })); },
+                                "key 'c'");
   expect_error<InvalidArgument>([] { Planner(model::RegionGraph{}); }, "no regions");
+}
+
+// The spec parser checks every key against the algorithm's schema.
+TEST(AlgorithmSpec, UnknownKeysAndBadValuesAreRejectedWithTheKeysName) {
+  // A key another algorithm has is still unknown here, and the error lists the valid keys.
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("negamax:policy=ucb1"); }, "negamax has no key 'policy'");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("negamax:policy=ucb1"); }, "depth, children");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("hold:depth=3"); }, "its keys: none");
+  // Out of range, wrong type, not a choice, not finite.
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("mctscd:eps=1.5"); }, "key 'eps' = '1.5': out of range");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("negamax:depth=2.5"); }, "key 'depth' = '2.5': not an integer");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("negamax:tt_bits=28"); }, "key 'tt_bits' = '28': out of range");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("mctscd:threads=1e12"); }, "key 'threads'");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("mctscd:c=nan"); }, "key 'c'");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("mctscd:policy=greedy"); }, "one of ucb1, egreedy, informed");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("mctscd:scripts=hold+dance"); }, "'dance' is not a member");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("mctscd:retreat=maybe"); }, "not a boolean");
+  // Malformed items and unknown algorithms.
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("mctscd:c"); }, "'c' is not key=value");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("mctscd:c=1,"); }, "ends with ','");
+  expect_error<InvalidArgument>([] { parse_algorithm_spec("alphazero:c=1"); }, "unknown algorithm 'alphazero' (known: mctscd, negamax");
+  // What is valid parses to the values written, and writes back the same.
+  const AlgorithmSpec s = parse_algorithm_spec("mctscd:c=0.7,parallel=tree,scripts=hold+raid,seed=3000000000");
+  EXPECT_EQ(s.algorithm, "mctscd");
+  ASSERT_EQ(s.settings.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.find("c")->number, 0.7);
+  EXPECT_EQ(s.find("parallel")->number, 1);
+  EXPECT_EQ(s.find("scripts")->members, (std::vector<int>{0, 4}));
+  EXPECT_EQ(s.find("seed")->integer, 3000000000LL);
+  EXPECT_EQ(s.to_string(), "mctscd:c=0.7,parallel=tree,scripts=hold+raid,seed=3000000000");
+}
+
+// The catalogue is the schema: every key has a help text and a default that parses.
+TEST(AlgorithmSpec, TheCatalogueListsEveryKeyWithAParsableDefault) {
+  ASSERT_EQ(algorithm_catalog().size(), Planner::algorithms().size());
+  for (const AlgorithmInfo& a : algorithm_catalog()) {
+    EXPECT_FALSE(a.description.empty()) << a.name;
+    for (const ParamInfo& p : a.params) {
+      EXPECT_FALSE(p.help.empty()) << a.name << " " << p.key;
+      if (p.default_value != "auto") EXPECT_NO_THROW(parse_algorithm_spec(a.name + ":" + p.key + "=" + p.default_value)) << a.name << " " << p.key;
+    }
+  }
+  const std::string help = algorithms_help();
+  for (const char* needle : {"mctscd", "negamax-classic", "simulate-retreat", "tt_bits=16", "c=0.5", "threads=1", "per_squad=0"})
+    EXPECT_NE(help.find(needle), std::string::npos) << needle;
+}
+
+// Planner keys in a spec override the config's fields; the plan names the algorithm.
+TEST(AlgorithmSpec, PlannerKeysOverrideTheConfig) {
+  PlannerConfig cfg;
+  cfg.algorithm = "mctscd:threads=2";
+  Planner p(test::grid_graph(), cfg);
+  const Plan plan = p.plan(skirmish(), SearchBudget::capped(50));
+  EXPECT_EQ(plan.stats.workers, 2);
+  EXPECT_EQ(plan.algorithm, "mctscd");
 }
 
 std::optional<Plan> wait_for_plan(Planner& p) {
@@ -405,8 +459,8 @@ TEST(PlannerProduction, SnapshotProductionIsValidatedAndUsed) {
 // The portfolio search and the orders search both give one legal order per squad, and
 // iteration-capped portfolio runs are deterministic.
 TEST(PlannerScripts, BothActionSpacesPlanAndScriptsAreDeterministic) {
-  for (ActionSpace a : {ActionSpace::kScripts, ActionSpace::kOrders}) {
-    auto cfg = test_util::make_config([&](PlannerConfig& c) { c.actions = a; });
+  for (const char* spec : {"mctscd:actions=scripts", "mctscd:actions=orders"}) {
+    auto cfg = test_util::make_config([&](PlannerConfig& c) { c.algorithm = spec; });
     Planner p1(test::grid_graph(), cfg), p2(test::grid_graph(), cfg);
     const Plan x = p1.plan(skirmish(), SearchBudget::capped(200));
     const Plan y = p2.plan(skirmish(), SearchBudget::capped(200));

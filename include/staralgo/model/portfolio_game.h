@@ -57,9 +57,6 @@ struct PortfolioParams {
   /// The opponent's scripts at the root come from its observed orders (infer_scripts); false:
   /// drawn uniformly in the playouts.
   bool infer_opponent = true;
-  /// MCTSCD: one search per squad with its share of the budget (true), or one search whose
-  /// principal line decides the squads (false).
-  bool per_squad = false;
   void validate() const;
 };
 

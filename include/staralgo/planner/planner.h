@@ -8,8 +8,8 @@
 // for every squad when the game is already decided (no enemies known), and — with region
 // kNoRegion — for a squad that has no units.
 //
-// Algorithms by name (see algorithms()): mctscd, negamax, negamax-classic, and the baselines
-// random, hold, attack-nearest, simulate-retreat.
+// Algorithms by spec (PlannerConfig::algorithm, planner/algorithm_spec.h): mctscd, negamax,
+// negamax-classic, and the baselines random, hold, attack-nearest, simulate-retreat.
 //
 // Threading: one Planner per bot; calls come from one thread at a time (the bot's). plan()
 // blocks for at most the budget plus a small overrun; begin()/poll()/update()/collect() run the
@@ -26,45 +26,27 @@
 
 #include "staralgo/core/budget.h"
 #include "staralgo/model/forward_model.h"
-#include "staralgo/model/portfolio_game.h"
 #include "staralgo/model/region_graph.h"
 #include "staralgo/model/unit_catalog.h"
+#include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/planner/plan.h"
 #include "staralgo/planner/snapshot.h"
-#include "staralgo/search/mctscd.h"
-#include "staralgo/search/negamax.h"
 #include "staralgo/sched/executors.h"
 
 namespace staralgo::planner {
 
-/// What the searches choose between. kScripts: one squad script per squad (hold, advance,
-/// fall back, gather, raid, defend, engage; model/squad_scripts.h), playouts driven by scripts on
-/// both sides. kOrders: the original abstraction, one order per group, with the learned prior.
-enum class ActionSpace : std::uint8_t { kScripts, kOrders };
-
 struct PlannerConfig {
+  /// The algorithm and its parameters, "name[:key=value,...]" (planner/algorithm_spec.h), e.g.
+  /// "mctscd", "mctscd:c=0.7,parallel=tree", "negamax:depth=8,actions=orders". `staralgo
+  /// algorithms` (or algorithms_help()) lists every algorithm with its keys and defaults.
   std::string algorithm = "mctscd";
-  ActionSpace actions = ActionSpace::kScripts;  ///< for mctscd and negamax
-  model::PortfolioParams portfolio;  ///< the scripts and the playout's keep probability
-  /// MCTSCD's tree policy; unset: UCB1 over scripts, mctscd.tree_policy (informed) over orders.
-  std::optional<search::TreePolicy> tree_policy;
-  /// MCTSCD's playout horizon in frames; unset: 1,440 (1 min) over scripts, mctscd.horizon_frames
-  /// (2,880) over orders. Scripts reach their fights sooner than the prior's random orders, and
-  /// a shorter horizon measured stronger (docs/results.md).
-  std::optional<Frame> horizon;
-  /// Negamax's scripted playout before a leaf is evaluated; unset: 720 frames over scripts
-  /// (measured stronger than static leaves, results.md), negamax.playout_frames (0) over orders.
-  std::optional<Frame> leaf_playout;
-  search::MctscdParams mctscd;       ///< tree policy, parallel mode... (threads and seed: below)
-  search::NegamaxParams negamax;
-  int classic_depth = 2;             ///< negamax-classic's fixed depth (1..6; it has no pruning)
-  model::ModelParams model;
-  int threads = 1;                   ///< workers for the search (1..16)
+  model::ModelParams model;          ///< the planner's forward model (spec keys combat, retreat, convoy override)
+  int threads = 1;                   ///< search workers, 1..16 (spec key threads overrides)
   sched::Backend backend = sched::Backend::kAuto;
-  std::uint64_t seed = 1;            ///< for every randomised algorithm
+  std::uint64_t seed = 1;            ///< for every randomised algorithm (spec key seed overrides)
   /// Async mode: length of one background search slice (a plan is published after each).
   double async_slice_ms = 5.0;
-  /// Throws InvalidArgument naming the bad field (or the unknown algorithm).
+  /// Throws InvalidArgument naming the bad field, or the bad part of the spec.
   void validate() const;
 };
 
@@ -103,7 +85,8 @@ class Planner {
 
   const model::RegionGraph& graph() const noexcept;
   const PlannerConfig& config() const noexcept;
-  /// The registered algorithm names, and a one-line description of each.
+  /// The registered algorithm names, and a one-line description of each (the whole schema:
+  /// algorithm_catalog()).
   static std::vector<std::string> algorithms();
   static std::string describe(const std::string& algorithm);
 

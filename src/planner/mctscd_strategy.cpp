@@ -1,0 +1,239 @@
+// mctscd: Monte-Carlo tree search considering durations (search/mctscd.h) over squad scripts
+// (the default) or over the original per-group orders — its settings, their schema and its
+// strategies. Adding a key: one line in schema() below.
+#include <algorithm>
+#include <cmath>
+
+#include "search_settings.h"
+#include "squad_decisions.h"
+#include "staralgo/search/mctscd.h"
+
+namespace staralgo::planner {
+
+namespace {
+
+using model::PortfolioGame;
+
+struct Settings {
+  search::MctscdParams engine;   // threads and seed come from the PlannerConfig
+  ActionSpace actions = ActionSpace::kScripts;
+  model::PortfolioParams portfolio;
+  /// One search per squad with its share of the budget (true), or one search whose principal
+  /// line decides the squads (false).
+  bool per_squad = false;
+  /// Unset: UCB1 over scripts (the informed prior exists only over orders), engine's over orders.
+  std::optional<search::TreePolicy> tree_policy;
+  /// Unset: 1,440 frames (1 min) over scripts, engine's 2,880 over orders. Scripts reach their
+  /// fights sooner than the prior's random orders; a shorter horizon measured stronger
+  /// (docs/results.md).
+  std::optional<Frame> horizon;
+};
+
+const ParamSchema<Settings>& schema() {
+  static const ParamSchema<Settings> s = [] {
+    ParamSchema<Settings> t;
+    t.choice<search::TreePolicy>("policy", "tree policy (auto: ucb1 over scripts, informed over orders)",
+                                 {{"ucb1", search::TreePolicy::kUcb1},
+                                  {"egreedy", search::TreePolicy::kEpsilonGreedy},
+                                  {"informed", search::TreePolicy::kInformedEpsilonGreedy}},
+                                 [](Settings& x) -> auto& { return x.tree_policy; });
+    t.number("c", 0, 100, "UCB1 exploration constant (values are in [-1, 1])", [](Settings& x) -> auto& { return x.engine.exploration_c; });
+    t.number("eps", 0, 1, "exploration probability of the epsilon-greedy policies", [](Settings& x) -> auto& { return x.engine.epsilon; });
+    t.number("pw_c", 0.01, 1000, "progressive widening: children allowed = pw_c * visits^pw_alpha",
+             [](Settings& x) -> auto& { return x.engine.pw_c; });
+    t.number("pw_alpha", 0.01, 1, "progressive widening exponent", [](Settings& x) -> auto& { return x.engine.pw_alpha; });
+    t.number("horizon", 1, 86400, "playouts stop this many frames past the root (auto: 1440 over scripts, 2880 over orders)",
+             [](Settings& x) -> auto& { return x.horizon; });
+    t.number("max_depth", 0, 250, "tree depth cut in decisions (0: none)", [](Settings& x) -> auto& { return x.engine.max_depth; });
+    t.choice<bool>("playouts", "default policy over orders: the learned prior or uniform", {{"informed", true}, {"uniform", false}},
+                   [](Settings& x) -> auto& { return x.engine.informed_playouts; });
+    t.number("discount", 0.5, 1, "value discount per 10 frames of a playout", [](Settings& x) -> auto& { return x.engine.discount_per_10_frames; });
+    t.choice<search::FinalChoice>("final", "the root move returned: most visits or best mean",
+                                  {{"visits", search::FinalChoice::kMostVisited}, {"mean", search::FinalChoice::kBestMean}},
+                                  [](Settings& x) -> auto& { return x.engine.final_choice; });
+    t.choice<search::ParallelMode>("parallel", "with threads > 1: one tree per worker (root) or one shared lock-free tree",
+                                   {{"root", search::ParallelMode::kRoot}, {"tree", search::ParallelMode::kTree}},
+                                   [](Settings& x) -> auto& { return x.engine.parallel; });
+    t.number("virtual_loss", 0, 100, "tree mode: losses added per in-flight visit", [](Settings& x) -> auto& { return x.engine.virtual_loss; });
+    ParamInfo mem;
+    mem.key = "memory_mb";
+    mem.type = ParamType::kInt;
+    mem.min = 1;
+    mem.max = 4096;
+    mem.default_value = std::to_string(search::MctscdParams{}.memory_cap_bytes >> 20);
+    mem.help = "all search trees together (MiB); a full tree stops growing, the search goes on";
+    t.custom(std::move(mem), [](Settings& x, const SpecSetting& v) {
+      x.engine.memory_cap_bytes = static_cast<std::size_t>(v.number) << 20;
+    });
+    t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
+    add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
+    t.flag("per_squad", "scripts: one search per squad with its share of the budget", [](Settings& x) -> auto& { return x.per_squad; });
+    return t;
+  }();
+  return s;
+}
+
+class MctscdStrategy final : public Strategy {
+ public:
+  MctscdStrategy(const model::RtsGame& game, search::MctscdParams p) : engine_(game, p) {}
+  void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
+    take(engine_.search(root, budget, executor), out);
+  }
+  bool anytime() const noexcept override { return true; }
+  bool restarts() const noexcept override { return false; }  // the tree is reused
+
+ private:
+  search::Mctscd<model::RtsGame> engine_;
+};
+
+// ---- squad scripts --------------------------------------------------------------------------
+
+class PortfolioMctscdStrategy final : public Strategy {
+ public:
+  PortfolioMctscdStrategy(const StrategyContext& c, const search::MctscdParams& p, const model::PortfolioParams& portfolio, bool per_squad)
+      : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), stability_(portfolio.stability),
+        infer_(portfolio.infer_opponent), per_squad_(per_squad) {}
+  void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
+    model::GameState start = root;
+    if (infer_) game_.infer_scripts(start, Player::kMin);
+    if (per_squad_) {
+      decide_per_squad(start, budget, executor, out);
+      return;
+    }
+    auto r = engine_.search(start, budget, executor);
+    keep_previous(root, r);
+    int next = 0;
+    // The searched line decides the squads it covers; the rest keep their script (or hold).
+    decide_squads(game_, root, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+      const int o = next < r.line_length ? find_option(ch, r.line[next]) : -1;
+      if (o >= 0) {
+        ++next;
+        game_.decode(ch, static_cast<std::uint64_t>(o), mv);
+      } else {
+        next = r.line_length;
+        game_.most_probable(s, ch, mv);
+      }
+    });
+    out.value = r.value;
+    explain(r, out);
+    out.stats = std::move(r.stats);
+  }
+  bool anytime() const noexcept override { return true; }
+  bool restarts() const noexcept override { return false; }
+
+ private:
+  // One search per squad, each with its share of what is left of the budget; the next search
+  // reuses the subtree below the move just made.
+  void decide_per_squad(const model::GameState& start, const SearchBudget& budget, Executor& executor, Decision& out) noexcept {
+    search::SearchStats total;
+    double value = 0;
+    bool first = true;
+    const std::int64_t t0 = now_ns();
+    out.n_options = 0;
+    decide_squads(game_, start, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+      auto r = engine_.search(s, slice(budget, squads_left(s)), executor);
+      keep_previous(s, r);
+      const int o = r.line_length > 0 ? find_option(ch, r.line[0]) : -1;
+      if (o >= 0) game_.decode(ch, static_cast<std::uint64_t>(o), mv);
+      else game_.most_probable(s, ch, mv);
+      if (first) {
+        explain(r, out);
+        value = r.value;
+        total.workers = r.stats.workers;
+        first = false;
+      }
+      total.iterations += r.stats.iterations;
+      total.playouts += r.stats.playouts;
+      total.nodes = std::max(total.nodes, r.stats.nodes);
+      total.reused_nodes += r.stats.reused_nodes;
+      total.arena_bytes = std::max(total.arena_bytes, r.stats.arena_bytes);
+      total.max_depth = std::max(total.max_depth, r.stats.max_depth);
+      total.memory_capped |= r.stats.memory_capped;
+      total.aborted_iteration |= r.stats.aborted_iteration;
+      if (total.worker_iterations.size() < r.stats.worker_iterations.size()) total.worker_iterations.resize(r.stats.worker_iterations.size());
+      for (std::size_t w = 0; w < r.stats.worker_iterations.size(); ++w) total.worker_iterations[w] += r.stats.worker_iterations[w];
+    });
+    total.elapsed_us = (now_ns() - t0) / 1000;
+    out.value = value;
+    out.stats = std::move(total);
+  }
+
+  // The root squad's options with their statistics.
+  void explain(const search::MctscdResult<PortfolioGame>& r, Decision& out) const noexcept {
+    out.n_options = 0;
+    out.options_group = r.root_moves.squad.n > 0 ? r.root_moves.squad.members[0] : -1;
+    for (int o = 0; o < r.root_moves.n && r.has_move; ++o) {
+      model::ScriptMove m;
+      game_.decode(r.root_moves, static_cast<std::uint64_t>(o), m);
+      Decision::Option& d = out.options[out.n_options++];
+      d = {m.option, 0, 0.0, r.line_length > 0 && m == r.line[0]};
+      for (int k = 0; k < r.n_children; ++k)
+        if (r.children[k].move_hash == m.hash()) d.visits = r.children[k].visits, d.mean = r.children[k].mean;
+    }
+  }
+
+  // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
+  // the planner; hold when it has none) unless the search's choice beats it by `stability`
+  // standard errors of the difference of their means. Later squads take the line's move only
+  // when its node has at least kMinLineVisits visits (else they keep their script).
+  static constexpr std::uint64_t kMinLineVisits = 8;
+  void keep_previous(const model::GameState& root, search::MctscdResult<PortfolioGame>& r) noexcept {
+    for (int i = 1; i < r.line_length; ++i)
+      if (r.line_visits[i] < kMinLineVisits) {
+        r.line_length = i;
+        break;
+      }
+    if (r.line_length == 0 || stability_ <= 0) return;
+    const model::SquadChoices& ch = r.root_moves;
+    if (ch.squad.n == 0) return;
+    int cur = PortfolioGame::option_of(ch, static_cast<model::Script>(root.group(ch.squad.members[0]).script));
+    if (cur < 0) cur = 0;  // no script yet: hold is the default plan
+    if (find_option(ch, r.line[0]) == cur) return;
+    model::ScriptMove keep;
+    game_.decode(ch, static_cast<std::uint64_t>(cur), keep);
+    const search::MctscdResult<PortfolioGame>::Child *best = nullptr, *current = nullptr;
+    for (int k = 0; k < r.n_children; ++k) {
+      if (r.children[k].move_hash == r.line[0].hash()) best = &r.children[k];
+      if (r.children[k].move_hash == keep.hash()) current = &r.children[k];
+    }
+    bool switch_ok = best != nullptr && current != nullptr && current->visits > 0 && best->visits > 1;
+    if (switch_ok) {
+      const double se = std::sqrt(best->stddev * best->stddev / static_cast<double>(best->visits) +
+                                  current->stddev * current->stddev / static_cast<double>(std::max<std::uint64_t>(current->visits, 2)));
+      switch_ok = best->mean - current->mean > stability_ * se;
+    }
+    if (!switch_ok) {
+      r.line[0] = keep;
+      r.line_length = 1;
+    }
+  }
+
+  PortfolioGame game_;
+  model::SquadChoices choices_;  // the root's squads, one at a time (4 KB: a member, not a local)
+  search::Mctscd<PortfolioGame> engine_;
+  double stability_;
+  bool infer_;
+  bool per_squad_;
+};
+
+std::unique_ptr<Strategy> make(const StrategyContext& c) {
+  Settings st;
+  schema().apply(c.spec, st);
+  search::MctscdParams p = st.engine;
+  p.threads = c.config.threads;
+  p.seed = c.config.seed;
+  const bool scripts = st.actions == ActionSpace::kScripts;
+  p.tree_policy = st.tree_policy.value_or(scripts ? search::TreePolicy::kUcb1 : p.tree_policy);
+  p.horizon_frames = st.horizon.value_or(scripts ? Frame{1440} : p.horizon_frames);
+  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad);
+  return std::make_unique<MctscdStrategy>(c.game, p);
+}
+
+}  // namespace
+
+const Algorithm& mctscd_algorithm() {
+  static const Algorithm a{{"mctscd", "Monte-Carlo tree search considering durations (anytime, root/tree parallel)", schema().infos()}, make};
+  return a;
+}
+
+}  // namespace staralgo::planner
