@@ -22,7 +22,7 @@ staralgo_test(model_tests
           model/action_test.cpp model/squad_scripts_test.cpp
   LIBS staralgo::model)
 staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo::mapping)
-staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/negamax_toy_test.cpp LIBS staralgo::sched LABEL "unit;parallel")
+staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/negamax_toy_test.cpp search/search_steps_test.cpp LIBS staralgo::sched LABEL "unit;parallel")
 staralgo_test(planner_tests SOURCES planner/planner_test.cpp planner/scenario_test.cpp planner/arena_test.cpp search/rts_search_test.cpp
   LIBS staralgo::planner LABEL "unit;parallel")
 

@@ -25,9 +25,4 @@ double DestroyScoreEvaluation::value(const ForwardModel& m, const GameState& s) 
   return sum > 0 ? (f - e) / sum : 0.0;
 }
 
-double time_discount(Frame elapsed, double per_10_frames) noexcept {
-  if (elapsed <= 0) return 1.0;
-  return std::pow(per_10_frames, static_cast<double>(elapsed) / 10.0);
-}
-
 }  // namespace staralgo::model

@@ -14,6 +14,8 @@
 #include "staralgo/core/rng.h"
 #include "staralgo/search/game.h"
 #include "staralgo/search/mctscd.h"
+#include "staralgo/search/search_steps.h"
+#include "staralgo/search/stopper.h"
 #include "staralgo/search/node.h"
 
 namespace staralgo::search {
@@ -47,9 +49,7 @@ struct Mctscd<G>::Impl {
   ParallelMode trees_mode = ParallelMode::kRoot;  // parallel mode the trees were built in
 
   // Per-search shared state.
-  std::atomic<bool> stop{false};
-  std::atomic<std::uint64_t> claimed{0};
-  SearchBudget budget;
+  Stopper stopper;  // worker 0 keeps the time
   Frame root_frame = 0, limit_frame = 0;
   int n_workers = 1;
   std::uint64_t searches = 0;  // calls so far: successive searches draw fresh random streams
@@ -72,24 +72,6 @@ struct Mctscd<G>::Impl {
     for (auto& p : pools) p->reset();
     for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
     tree_workers = 0;
-  }
-
-  // Advances a state to the next real decision: time moves on while nobody may act, and a mover
-  // with a single joint action plays it at once. Returns the mover (kNone: a leaf).
-  Player settle(State& s, Moves& moves, Move& mv) const noexcept {
-    for (int guard = 0; guard < 10000; ++guard) {
-      if (game.terminal(s) || game.frame(s) >= limit_frame) return Player::kNone;
-      const Player p = game.to_move(s);
-      if (p == Player::kNone) {
-        game.advance(s, limit_frame);
-        continue;
-      }
-      game.moves(s, p, moves);
-      if (game.move_count(moves) != 1) return p;
-      game.decode(moves, 0, mv);
-      game.apply(s, moves, mv);
-    }
-    return Player::kNone;
   }
 
   std::uint32_t make_node(int w, const State& s, const Move* mv, Player player, int depth) noexcept {
@@ -126,7 +108,7 @@ struct Mctscd<G>::Impl {
     ws.scratch = ws.state;
     game.apply(ws.scratch, ws.moves, ws.move);
     const Move keep = ws.move;
-    const Player p = settle(ws.scratch, ws.moves, ws.move);  // the parent's choices are not needed again
+    const Player p = search::settle(game, ws.scratch, ws.moves, ws.move, limit_frame);  // the parent's choices are not needed again
     ws.move = keep;
     const std::uint32_t h = make_node(w, ws.scratch, &keep, p, node(parent).depth + 1);
     if (h == kNullNode) {
@@ -218,23 +200,13 @@ struct Mctscd<G>::Impl {
     return kNullNode;
   }
 
-  bool should_abort(int w) noexcept {
-    if (stop.load(std::memory_order_relaxed)) return true;
-    if (w == 0 && budget.has_deadline() && now_ns() >= budget.deadline_ns) {
-      stop.store(true, std::memory_order_relaxed);
-      return true;
-    }
-    return false;
-  }
-
   // Default-policy playout from ws.state; false when the deadline cut it short.
   bool playout(int w, Worker& ws, double& value) noexcept {
     State& s = ws.state;
     for (int steps = 1; steps < 100000; ++steps) {
-      // Every other loop step, whichever branch it takes (a check placed after apply() alone is
-      // skipped for a whole playout when decisions fall on odd steps). A step costs 1-10 us, a
-      // clock read 20 ns.
-      if ((steps & 1) == 0 && should_abort(w)) return false;
+      // Every loop step, whichever branch it takes (a check placed after apply() alone was once
+      // skipped for whole playouts); the stopper decides when the clock is actually read.
+      if (stopper.check(w == 0)) return false;
       if (game.terminal(s) || game.frame(s) >= limit_frame) break;
       const Player p = game.to_move(s);
       if (p == Player::kNone) {
@@ -252,8 +224,7 @@ struct Mctscd<G>::Impl {
       else game.sample_uniform(ws.moves, ws.rng, ws.move);
       game.apply(s, ws.moves, ws.move);
     }
-    const Frame elapsed = game.frame(s) - root_frame;
-    value = game.value(s) * (elapsed > 0 ? std::pow(params.discount_per_10_frames, elapsed / 10.0) : 1.0);
+    value = discounted_value(game, s, root_frame, params.discount_per_10_frames);
     ++ws.playouts;
     return true;
   }
@@ -295,37 +266,15 @@ struct Mctscd<G>::Impl {
     Worker& ws = *workers[w];
     const bool tree_mode = params.parallel == ParallelMode::kTree && n_workers > 1;
     const std::uint32_t root = tree_mode ? roots[0] : roots[w];
-    std::uint64_t share = 0;
-    if (budget.iterations && !tree_mode)
-      share = budget.iterations / n_workers + (static_cast<std::uint64_t>(w) < budget.iterations % n_workers ? 1 : 0);
-    // Worker 0 reads the clock every k iterations, k adapted so that a read comes every ~20 us
-    // (playouts read it every other step too); the others watch the stop flag.
-    std::uint64_t k = 1, since = 0;
-    std::int64_t last = now_ns();
-    while (!stop.load(std::memory_order_relaxed)) {
-      if (budget.iterations) {
-        if (tree_mode) {
-          if (claimed.fetch_add(1, std::memory_order_relaxed) >= budget.iterations) break;
-        } else if (ws.iterations >= share) {
-          break;
-        }
-      }
+    // Root mode: each worker runs its share of a cap (deterministic); tree mode: one counter.
+    const std::uint64_t share = tree_mode ? 0 : stopper.share(w, n_workers);
+    while (!stopper.check(w == 0)) {
+      if (tree_mode ? !stopper.claim() : Stopper::reached(ws.iterations, share)) break;
       if (!iterate(w, root, ws, tree_mode)) {
         ws.aborted = true;
         break;
       }
       ++ws.iterations;
-      if (w == 0 && budget.has_deadline() && ++since >= k) {
-        const std::int64_t t = now_ns();
-        if (t >= budget.deadline_ns) {
-          stop.store(true, std::memory_order_relaxed);
-          break;
-        }
-        const double per_iter = static_cast<double>(t - last) / static_cast<double>(since);
-        k = std::clamp<std::uint64_t>(static_cast<std::uint64_t>(20000.0 / std::max(per_iter, 1.0)), 1, 1024);
-        last = t;
-        since = 0;
-      }
     }
   }
 
@@ -409,9 +358,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   const int n = std::max(1, std::min({params_.threads, executor.concurrency(), Impl::kMaxWorkers, static_cast<int>(im.workers.size())}));
   const bool tree_mode = params_.parallel == ParallelMode::kTree && n > 1;
   im.n_workers = n;
-  im.budget = budget;
-  im.stop.store(false, std::memory_order_relaxed);
-  im.claimed.store(0, std::memory_order_relaxed);
+  im.stopper.start(budget);
   im.root_frame = game.frame(root_state);
   im.limit_frame = frame_add(im.root_frame, params_.horizon_frames);
   result.stats.workers = n;
@@ -419,16 +366,10 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   // The root: answer at once when the game is over or there is nothing to choose.
   typename Impl::Worker& w0 = *im.workers[0];
   w0.state = root_state;
-  if (!game.terminal(w0.state) && game.to_move(w0.state) == Player::kNone) game.advance(w0.state, im.limit_frame);
-  const Player root_player = game.terminal(w0.state) ? Player::kNone : game.to_move(w0.state);
-  if (root_player == Player::kNone) {
-    result.stats.elapsed_us = clock.elapsed_us();
-    return result;
-  }
-  game.moves(w0.state, root_player, result.root_moves);
-  if (game.move_count(result.root_moves) <= 1) {
-    game.decode(result.root_moves, 0, result.move);
-    result.has_move = true;
+  bool forced = false;
+  const Player root_player = prepare_root(game, w0.state, result.root_moves, result.move, im.limit_frame, forced);
+  if (root_player == Player::kNone || forced) {
+    result.has_move = forced;
     result.stats.elapsed_us = clock.elapsed_us();
     return result;
   }

@@ -14,6 +14,8 @@
 #include "staralgo/core/rng.h"
 #include "staralgo/search/game.h"
 #include "staralgo/search/negamax.h"
+#include "staralgo/search/search_steps.h"
+#include "staralgo/search/stopper.h"
 
 namespace staralgo::search {
 
@@ -51,10 +53,10 @@ struct Negamax<G>::Impl {
   Move scratch_move{};
 
   // Per search.
-  SearchBudget budget;
+  Stopper stopper;
   Frame root_frame = 0, limit = 0;
   std::uint64_t nodes = 0, tt_hits = 0;
-  bool stop = false, cut_by_depth = false;
+  bool cut_by_depth = false;
 
   Impl(const G& g, const NegamaxParams& params) : game(g), p(params) {
     levels.resize(static_cast<std::size_t>(p.max_depth) + 2);
@@ -62,27 +64,10 @@ struct Negamax<G>::Impl {
     if (p.use_tt) tt.resize(std::size_t{1} << p.tt_bits);
   }
 
+  // One search thread: it keeps the time itself; the node cap counts visited nodes.
   bool out_of_budget() noexcept {
-    if (stop) return true;
-    if (budget.iterations && nodes >= budget.iterations) stop = true;
-    else if (budget.has_deadline() && now_ns() >= budget.deadline_ns) stop = true;
-    return stop;
-  }
-
-  // Time moves on while nobody may act; single options are played at once.
-  void settle(State& s, Moves& moves, Move& mv) const noexcept {
-    for (int guard = 0; guard < 10000; ++guard) {
-      if (game.terminal(s) || game.frame(s) >= limit) return;
-      const Player q = game.to_move(s);
-      if (q == Player::kNone) {
-        game.advance(s, limit);
-        continue;
-      }
-      game.moves(s, q, moves);
-      if (game.move_count(moves) != 1) return;
-      game.decode(moves, 0, mv);
-      game.apply(s, moves, mv);
-    }
+    if (Stopper::reached(nodes, stopper.budget().iterations)) stopper.stop();
+    return stopper.poll();
   }
 
   double leaf_value(State& s, Level& scratch) noexcept {
@@ -99,8 +84,7 @@ struct Negamax<G>::Impl {
         game.apply(s, scratch.moves, scratch_move);
       }
     }
-    const Frame elapsed = game.frame(s) - root_frame;
-    return game.value(s) * (elapsed > 0 ? std::pow(p.discount_per_10_frames, elapsed / 10.0) : 1.0);
+    return discounted_value(game, s, root_frame, p.discount_per_10_frames);
   }
 
   // The deterministic candidate list of level `l`'s state (mover q).
@@ -179,9 +163,9 @@ struct Negamax<G>::Impl {
       const int i = order[k];
       C.state = s;
       game.apply(C.state, L.moves, L.cand[i]);
-      settle(C.state, C.moves, scratch_move);
+      search::settle(game, C.state, C.moves, scratch_move, limit);
       const double v = alphabeta(level + 1, depth - 1, alpha, beta, nullptr);
-      if (stop) {
+      if (stopper.stopped()) {
         if (best_index && k > 0) *best_index = best_i;  // the partial result, for the root
         return best;
       }
@@ -225,24 +209,17 @@ NegamaxResult<G> Negamax<G>::search(const typename G::State& root, const SearchB
   const G& game = *game_;
   const Stopwatch clock;
   NegamaxResult<G> result;
-  im.budget = budget;
-  im.stop = false;
+  im.stopper.start(budget);
   im.nodes = im.tt_hits = 0;
   ++im.generation;
   im.root_frame = game.frame(root);
   im.limit = frame_add(im.root_frame, params_.horizon_frames);
   auto& L0 = *im.levels[0];
   L0.state = root;
-  if (!game.terminal(L0.state) && game.to_move(L0.state) == Player::kNone) game.advance(L0.state, im.limit);
-  const Player q = game.terminal(L0.state) ? Player::kNone : game.to_move(L0.state);
-  if (q != Player::kNone) {
-    game.moves(L0.state, q, result.root_moves);
-    if (game.move_count(result.root_moves) == 1) {
-      game.decode(result.root_moves, 0, result.move);
-      result.has_move = true;
-    }
-  }
-  if (q != Player::kNone && !result.has_move) {
+  bool forced = false;
+  const Player q = prepare_root(game, L0.state, result.root_moves, result.move, im.limit, forced);
+  result.has_move = forced;
+  if (q != Player::kNone && !forced) {
     const int first = params_.iterative_deepening ? 1 : params_.max_depth;
     for (int d = first; d <= params_.max_depth; ++d) {
       im.cut_by_depth = false;
@@ -250,7 +227,7 @@ NegamaxResult<G> Negamax<G>::search(const typename G::State& root, const SearchB
       L0.state = root;
       if (game.to_move(L0.state) == Player::kNone) game.advance(L0.state, im.limit);
       const double v = im.alphabeta(0, d, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), &best);
-      if (im.stop) {
+      if (im.stopper.stopped()) {
         // The depth in progress counts once its principal move was searched and beaten.
         if (best >= 0 && result.has_move && im.levels[0]->cand_hash[best] != game.move_hash(result.move)) {
           result.move = im.levels[0]->cand[best];

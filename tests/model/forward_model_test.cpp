@@ -210,8 +210,6 @@ TEST(Evaluation, DefinedWhenBothArmiesAreGone) {
   EXPECT_EQ(eval.value(*f.fm, s), 0.0);
   s.group(1).hp = 20 * kHpOne;  // half health counts half
   EXPECT_NEAR(eval.value(*f.fm, s), (100 - 50) / 150.0, 1e-9);
-  EXPECT_NEAR(time_discount(2880), 0.75, 0.001);
-  EXPECT_EQ(time_discount(-5), 1.0);
 }
 
 }  // namespace

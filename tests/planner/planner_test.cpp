@@ -1,5 +1,6 @@
 // The Planner API contract: one legal order per squad for every algorithm, determinism under
 // caps, the squad -> group rule, async begin/poll/update/collect, and every bad snapshot's error.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -299,7 +300,9 @@ TEST(AlgorithmSpec, TheCatalogueListsEveryKeyWithAParsableDefault) {
     EXPECT_FALSE(a.description.empty()) << a.name;
     for (const ParamInfo& p : a.params) {
       EXPECT_FALSE(p.help.empty()) << a.name << " " << p.key;
-      if (p.default_value != "auto") EXPECT_NO_THROW(parse_algorithm_spec(a.name + ":" + p.key + "=" + p.default_value)) << a.name << " " << p.key;
+      if (p.default_value == "auto") continue;
+      const std::string spec = fmt::format("{}:{}={}", a.name, p.key, p.default_value);
+      EXPECT_NO_THROW(parse_algorithm_spec(spec)) << spec;
     }
   }
   const std::string help = algorithms_help();

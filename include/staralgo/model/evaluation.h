@@ -29,7 +29,4 @@ class DestroyScoreEvaluation final : public Evaluation {
   bool hp_weighted_;
 };
 
-/// The original's time discount: 0.999 per 10 frames (400 f -> 0.961, 2,880 f -> 0.750).
-double time_discount(Frame elapsed, double per_10_frames = 0.999) noexcept;
-
 }  // namespace staralgo::model
