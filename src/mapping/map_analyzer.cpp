@@ -220,14 +220,13 @@ RegionId MapAnalysis::region_at(Position px) const noexcept {
   return kNoRegion;
 }
 
-MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
-  params.validate();
-  const Stopwatch clock;
-  const int w = grid.width, h = grid.height, n = w * h;
-  if (w <= 0 || h <= 0 || static_cast<std::size_t>(n) != grid.walkable.size())
-    throw InvalidArgument(fmt::format("map '{}': grid size {}x{} does not match its {} cells", grid.name, w, h, grid.walkable.size()));
+namespace {
 
-  // 1. Specks and islands.
+// ---- the steps of analyze(), numbered as in the header --------------------------------------
+
+// 1. Blocked specks become walkable; walkable islands are dropped. Throws when nothing is left.
+std::vector<std::uint8_t> clean_grid(const WalkGrid& grid, const AnalyzerParams& params) {
+  const int w = grid.width, h = grid.height, n = w * h;
   std::vector<std::uint8_t> walk(grid.walkable);
   std::vector<int> comp, sizes;
   std::vector<bool> border;
@@ -240,8 +239,12 @@ MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
   if (std::count(walk.begin(), walk.end(), 1) == 0)
     throw InvalidArgument(fmt::format("map '{}': no walkable area (all {} cells blocked or in islands under {} cells)", grid.name, n,
                                       params.min_island_cells));
+  return walk;
+}
 
-  // 2. Altitude (two-pass chamfer 10/14; outside the map counts as blocked).
+// 2. Altitude: two-pass chamfer 10/14; outside the map counts as blocked.
+std::vector<std::uint16_t> altitude(const std::vector<std::uint8_t>& walk, int w, int h, int& max_alt) {
+  const int n = w * h;
   std::vector<std::uint16_t> alt(n, 0);
   constexpr int kInf = 60000;
   std::vector<int> d(n);
@@ -259,28 +262,59 @@ MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
       if (!v) continue;
       v = std::min({v, at(x + 1, y) + 10, at(x, y + 1) + 10, at(x + 1, y + 1) + 14, at(x - 1, y + 1) + 14});
     }
-  int max_alt = 0;
+  max_alt = 0;
   for (int c = 0; c < n; ++c) {
     alt[c] = static_cast<std::uint16_t>(std::min(d[c], 65535));
     max_alt = std::max(max_alt, d[c]);
   }
+  return alt;
+}
 
-  // 3. Watershed flooding in decreasing altitude (counting sort; ties by index).
-  std::vector<int> bucket(max_alt + 2, 0);
+// The cells' labels while areas form and merge, with the bases each label holds.
+struct Labels {
+  int w = 0, h = 0;
+  std::vector<int> label;            // area of each cell, -1 when none
+  std::map<int, int> base_count;     // bases per label, kept current through merges
+
+  void relabel(const std::map<int, int>& into) {
+    for (int& l : label)
+      if (l >= 0 && into.count(l)) l = into.at(l);
+    for (const auto& [from, to] : into) {
+      base_count[to] += base_count[from];
+      base_count.erase(from);
+    }
+  }
+  bool has_base(int l) const {
+    auto it = base_count.find(l);
+    return it != base_count.end() && it->second > 0;
+  }
+};
+
+// 3. Watershed: cells in decreasing altitude (counting sort; ties by index) flood the areas grown
+// from altitude maxima and from every base's seed (marker-controlled flooding, so expansions get
+// regions of their own even on open maps). `seed_of_base` receives each base's seed cell.
+Labels watershed(const WalkGrid& grid, const AnalyzerParams& params, const std::vector<std::uint8_t>& walk,
+                 const std::vector<std::uint16_t>& alt, int max_alt, const std::vector<model::Base>& base_list,
+                 std::vector<int>& seed_of_base) {
+  const int w = grid.width, h = grid.height, n = w * h;
+  const auto levels = static_cast<std::size_t>(max_alt) + 2;
+  std::vector<int> bucket(levels, 0);
+  std::size_t walkable = 0;
   for (int c = 0; c < n; ++c)
-    if (walk[c]) ++bucket[alt[c]];
-  std::vector<int> start(max_alt + 2, 0);
+    if (walk[c]) ++bucket[alt[c]], ++walkable;
+  std::vector<int> start(levels, 0);
   for (int a = max_alt - 1; a >= 0; --a) start[a] = start[a + 1] + bucket[a + 1];
-  std::vector<int> order(static_cast<std::size_t>(start[0] + bucket[0]));
+  std::vector<int> order(walkable);
   for (int c = 0; c < n; ++c)
     if (walk[c]) order[start[alt[c]]++] = c;
-  std::vector<int> label(n, -1);
+  Labels out;
+  out.w = w;
+  out.h = h;
+  out.label.assign(n, -1);
+  std::vector<int>& label = out.label;
   std::vector<Area> areas;
   auto level_of = [&](int c) { return params.split_on_height ? grid.height_level(c % w, c / w) : 0; };
-  // Marker-controlled flooding: every base starts its own area, so expansions get regions of
-  // their own even on open maps.
-  const std::vector<model::Base> base_list = find_bases(grid);
-  std::vector<int> seed_of_base(base_list.size(), -1);
+  seed_of_base.assign(base_list.size(), -1);
   for (std::size_t i = 0; i < base_list.size(); ++i) {
     const int seed = base_seed(walk, alt, w, h, base_list[i].position);
     seed_of_base[i] = seed;
@@ -346,21 +380,16 @@ MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
   for (int c = 0; c < n; ++c)
     if (label[c] >= 0) label[c] = find(areas, label[c]);
 
-  // Bases per label, kept current through the merges below.
-  std::map<int, int> base_count;
   for (int seed : seed_of_base)
-    if (seed >= 0 && label[seed] >= 0) ++base_count[label[seed]];
-  auto relabel = [&](const std::map<int, int>& into) {
-    for (int c = 0; c < n; ++c)
-      if (label[c] >= 0 && into.count(label[c])) label[c] = into.at(label[c]);
-    for (const auto& [from, to] : into) {
-      base_count[to] += base_count[from];
-      base_count.erase(from);
-    }
-  };
-  auto has_base = [&](int l) { auto it = base_count.find(l); return it != base_count.end() && it->second > 0; };
+    if (seed >= 0 && label[seed] >= 0) ++out.base_count[label[seed]];
+  return out;
+}
 
-  // 4. Merge areas still too small into the neighbour with the longest shared border.
+// 4a. Areas still smaller than min_region_cells merge into the neighbour with the longest shared
+// border.
+void merge_small_areas(Labels& L, const AnalyzerParams& params) {
+  const int w = L.w, h = L.h, n = w * h;
+  const std::vector<int>& label = L.label;
   for (int pass = 0; pass < 64; ++pass) {
     std::map<int, int> size;
     for (int c = 0; c < n; ++c)
@@ -393,22 +422,33 @@ MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
       if (best >= 0) into[a] = best;
     }
     if (into.empty()) break;
-    relabel(into);
+    L.relabel(into);
   }
 
-  // 4b. Two areas joined by a passage wider than `max_choke_width_px` are one open space.
+}
+
+// 4b. Two areas joined by a passage wider than `max_choke_width_px` are one open space.
+void merge_open_passages(Labels& L, const AnalyzerParams& params, const std::vector<std::uint16_t>& alt) {
   for (int pass = 0; pass < 64; ++pass) {
     std::map<int, int> into;
-    for (const BorderRun& run : border_runs(label, w, h)) {
+    for (const BorderRun& run : border_runs(L.label, L.w, L.h)) {
       const float width_px = 2.0f * alt[run_centre(run, alt)] / 10.0f * kWalkCellPx;
-      if (width_px >= params.max_choke_width_px && !into.count(run.a) && !into.count(run.b) && !(has_base(run.a) && has_base(run.b)))
+      if (width_px >= params.max_choke_width_px && !into.count(run.a) && !into.count(run.b) && !(L.has_base(run.a) && L.has_base(run.b)))
         into[run.b] = run.a;
     }
     if (into.empty()) break;
-    relabel(into);
+    L.relabel(into);
   }
 
-  // Number regions by their peak (centre) position: x, then y.
+}
+
+// 4c. Regions are numbered by their peak (centre) cell: x, then y. Fills out.cell_region;
+// returns each region's peak cell (x, y) and its cell count.
+std::vector<std::pair<std::pair<int, int>, int>> number_regions(const Labels& L, const std::vector<std::uint16_t>& alt,
+                                                                 const std::string& map_name, MapAnalysis& out,
+                                                                 std::vector<int>& cells) {
+  const int w = L.w, n = L.w * L.h;
+  const std::vector<int>& label = L.label;
   std::map<int, int> peak_of;  // area -> best cell
   for (int c = 0; c < n; ++c) {
     const int a = label[c];
@@ -420,38 +460,23 @@ MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
   for (const auto& [a, c] : peak_of) keyed.push_back({{c % w, c / w}, a});
   std::sort(keyed.begin(), keyed.end());
   if (keyed.size() > static_cast<std::size_t>(kMaxRegions))
-    throw CapacityError(fmt::format("map '{}': {} regions exceed the limit of {}", grid.name, keyed.size(), kMaxRegions));
+    throw CapacityError(fmt::format("map '{}': {} regions exceed the limit of {}", map_name, keyed.size(), kMaxRegions));
   std::map<int, int> renum;
   for (std::size_t i = 0; i < keyed.size(); ++i) renum[keyed[i].second] = static_cast<int>(i);
-  MapAnalysis out;
-  out.width = w;
-  out.height = h;
   out.cell_region.assign(n, -1);
-  std::vector<int> cells(keyed.size(), 0);
+  cells.assign(keyed.size(), 0);
   for (int c = 0; c < n; ++c)
     if (label[c] >= 0) {
       out.cell_region[c] = static_cast<std::int16_t>(renum[label[c]]);
       ++cells[out.cell_region[c]];
     }
+  return keyed;
+}
 
-  // 6. Bases go to the region their seed cell ended in.
-  std::vector<std::vector<model::Base>> bases(keyed.size());
-  out.altitude = alt;
-  for (std::size_t i = 0; i < base_list.size(); ++i) {
-    const int seed = seed_of_base[i];
-    if (seed >= 0 && out.cell_region[seed] >= 0) bases[out.cell_region[seed]].push_back(base_list[i]);
-  }
-
-  // Regions into the graph.
-  model::RegionGraph::Builder b;
-  b.set_map(grid.name, w * kWalkCellPx, h * kWalkCellPx);
-  for (std::size_t i = 0; i < keyed.size(); ++i) {
-    const auto [cx, cy] = keyed[i].first;
-    b.add_region({(cx + 0.5f) * kWalkCellPx, (cy + 0.5f) * kWalkCellPx}, static_cast<float>(cells[i]) * kWalkCellPx * kWalkCellPx,
-                 bases[i]);
-  }
-
-  // 5. Chokepoints: connected runs of border cells between two regions.
+// 6. Chokepoints: each connected run of border cells between two regions; its width is twice
+// the largest altitude on it, its ends the two border cells farthest apart.
+void add_chokepoints(const MapAnalysis& out, const std::vector<std::uint16_t>& alt, model::RegionGraph::Builder& b) {
+  const int w = out.width, h = out.height;
   for (const BorderRun& run : border_runs(out.cell_region, w, h)) {
     const int centre = run_centre(run, alt);
     auto far_from = [&](int from) {
@@ -471,7 +496,46 @@ MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
     const float width_px = 2.0f * alt[centre] / 10.0f * kWalkCellPx;
     b.add_chokepoint(static_cast<RegionId>(run.a), static_cast<RegionId>(run.b), px(centre), width_px, px(e1), px(e2));
   }
+}
+
+}  // namespace
+
+MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
+  params.validate();
+  const Stopwatch clock;
+  const int w = grid.width, h = grid.height, n = w * h;
+  if (w <= 0 || h <= 0 || static_cast<std::size_t>(n) != grid.walkable.size())
+    throw InvalidArgument(fmt::format("map '{}': grid size {}x{} does not match its {} cells", grid.name, w, h, grid.walkable.size()));
+  const std::vector<std::uint8_t> walk = clean_grid(grid, params);                 // 1
+  int max_alt = 0;
+  std::vector<std::uint16_t> alt = altitude(walk, w, h, max_alt);                  // 2
+  const std::vector<model::Base> base_list = find_bases(grid);
+  std::vector<int> seed_of_base;
+  Labels labels = watershed(grid, params, walk, alt, max_alt, base_list, seed_of_base);  // 3
+  merge_small_areas(labels, params);                                                // 4a
+  merge_open_passages(labels, params, alt);                                         // 4b
+  MapAnalysis out;
+  out.width = w;
+  out.height = h;
+  std::vector<int> cells;
+  const auto keyed = number_regions(labels, alt, grid.name, out, cells);            // 4c
+
+  // 5. Bases go to the region their seed cell ended in.
+  std::vector<std::vector<model::Base>> bases(keyed.size());
+  for (std::size_t i = 0; i < base_list.size(); ++i) {
+    const int seed = seed_of_base[i];
+    if (seed >= 0 && out.cell_region[seed] >= 0) bases[out.cell_region[seed]].push_back(base_list[i]);
+  }
+  model::RegionGraph::Builder b;
+  b.set_map(grid.name, w * kWalkCellPx, h * kWalkCellPx);
+  for (std::size_t i = 0; i < keyed.size(); ++i) {
+    const auto [cx, cy] = keyed[i].first;
+    b.add_region({(cx + 0.5f) * kWalkCellPx, (cy + 0.5f) * kWalkCellPx}, static_cast<float>(cells[i]) * kWalkCellPx * kWalkCellPx,
+                 bases[i]);
+  }
+  add_chokepoints(out, alt, b);                                                     // 6
   out.graph = std::move(b).build();
+  out.altitude = std::move(alt);
   out.elapsed_ms = clock.elapsed_ms();
   return out;
 }

@@ -332,6 +332,177 @@ struct Mctscd<G>::Impl {
     }
     return count;
   }
+  // ---- the steps of one search (Mctscd::search) ----------------------------------------------
+
+  // Step 2: reuses the subtree matching `root` when the tree layout is unchanged (same workers,
+  // same parallel mode, the arenas less than half full), else starts fresh trees. Reseeds the
+  // workers. Returns the nodes reused.
+  std::uint64_t prepare_trees(const State& root, Player root_player, int trees, bool tree_mode) noexcept {
+    const int n = n_workers;
+    const std::size_t cap_per_worker = std::max<std::size_t>(params.memory_cap_bytes / n, std::size_t{1} << 20);
+    std::size_t used = 0;
+    for (auto& p : pools) used += p->bytes_used();  // spare blocks kept by resets do not count
+    const bool can_reuse =
+        params.reuse_tree && tree_workers == n && trees_mode == params.parallel && used < params.memory_cap_bytes / 2;
+    const std::uint64_t key = game.state_key(root);
+    std::uint32_t new_roots[kMaxWorkers];
+    bool reuse = can_reuse;
+    State& tmp = workers[0]->scratch;
+    for (int t = 0; t < trees && reuse; ++t) {
+      new_roots[t] = roots[t] == kNullNode ? kNullNode : match(roots[t], key, tmp);
+      reuse = new_roots[t] != kNullNode;
+    }
+    for (int w = 0; w < n; ++w) {
+      pools[w]->set_cap(cap_per_worker);
+      auto& ws = *workers[w];
+      ws.rng.reseed(params.seed + searches * 0x9E3779B97F4A7C15ull, static_cast<std::uint64_t>(w));
+      ws.iterations = ws.playouts = 0;
+      ws.max_depth = 0;
+      ws.capped = ws.aborted = false;
+    }
+    std::uint64_t reused = 0;
+    for (int t = 0; t < trees && reuse; ++t) {
+      // The matched node takes the observed state; its children stay, as approximations.
+      NodeData& d = data(new_roots[t]);
+      const std::size_t ss = game.state_bytes(root);
+      unsigned char* bytes = pool_of(new_roots[t]).bytes(d.move_size + ss);
+      if (!bytes) {
+        reuse = false;
+        break;
+      }
+      std::copy(d.bytes, d.bytes + d.move_size, bytes);
+      game.store_state(root, bytes + d.move_size);
+      d.bytes = bytes;
+      d.state_size = static_cast<std::uint32_t>(ss);
+      // Reused nodes: the whole pool when the old root itself matched (the usual case between
+      // frames and async slices); else the matched subtree, counted up to a bound so that a
+      // huge tree cannot eat the budget (the count is then a lower bound).
+      const bool same_root = roots[t] == new_roots[t];
+      roots[t] = new_roots[t];
+      reused += same_root ? (tree_mode ? total_nodes() : pools[t]->count()) - 1 : subtree_size(new_roots[t], 4096) - 1;
+    }
+    if (!reuse) {
+      reset_trees();
+      reused = 0;
+      for (int t = 0; t < trees; ++t) roots[t] = make_node(t, root, nullptr, root_player, 0);
+    }
+    tree_workers = n;
+    trees_mode = params.parallel;
+    ++searches;
+    return reused;
+  }
+
+  // Step 3: worker 0 on the calling thread, the others on the executor.
+  void run_workers(int trees, Executor& executor) noexcept {
+    struct Body final : Executor::Task {
+      Impl* impl = nullptr;
+      void run(int index) noexcept override { impl->run_worker(index); }
+    } body;
+    body.impl = this;
+    for (int t = 0; t < trees; ++t)
+      if (roots[t] == kNullNode) return;  // the arena could not hold a root
+    if (n_workers == 1) body.run(0);
+    else executor.run(n_workers, body);
+  }
+
+  // Step 4a: the root children of every tree merged by move (visits and values summed) into
+  // result.children; returns the chosen child's node in the tree that visited it most, or
+  // kNullNode when no child has a visit. Sets result.move, value and move_visits.
+  std::uint32_t merge_root_children(int trees, MctscdResult<G>& result) noexcept {
+    struct Entry {
+      std::uint64_t hash;
+      std::uint64_t visits;
+      double sum, sq_sum;
+      std::uint32_t handle;
+      std::uint64_t handle_visits;
+    };
+    Entry entries[512];
+    int ne = 0;
+    for (int t = 0; t < trees; ++t) {
+      if (roots[t] == kNullNode) return kNullNode;
+      for (std::uint32_t c = node(roots[t]).first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
+        const std::uint64_t hsh = data(c).move_hash;
+        int k = 0;
+        while (k < ne && entries[k].hash != hsh) ++k;
+        const std::uint64_t v = node(c).visits.load(std::memory_order_relaxed);
+        if (k == ne) {
+          if (ne == 512) continue;
+          entries[ne++] = Entry{hsh, 0, 0.0, 0.0, c, v};
+        } else if (v > entries[k].handle_visits) {
+          entries[k].handle = c;  // the tree that visited this move most continues the line
+          entries[k].handle_visits = v;
+        }
+        entries[k].visits += v;
+        entries[k].sum += node(c).value_sum.load(std::memory_order_relaxed);
+        entries[k].sq_sum += data(c).value_sq_sum.load(std::memory_order_relaxed);
+      }
+    }
+    for (int k = 0; k < ne && result.n_children < MctscdResult<G>::kMaxChildren; ++k) {
+      const double nk = static_cast<double>(entries[k].visits), mean = nk > 0 ? entries[k].sum / nk : 0.0;
+      const double var = nk > 1 ? std::max(0.0, (entries[k].sq_sum - nk * mean * mean) / (nk - 1)) : 1.0;
+      result.children[result.n_children++] = {entries[k].hash, entries[k].visits, mean, std::sqrt(var)};
+    }
+    int best = -1;
+    for (int k = 0; k < ne; ++k) {
+      if (entries[k].visits == 0) continue;
+      if (best < 0) {
+        best = k;
+        continue;
+      }
+      const double mean = entries[k].sum / entries[k].visits, best_mean = entries[best].sum / entries[best].visits;
+      const bool better = params.final_choice == FinalChoice::kMostVisited
+                              ? (entries[k].visits > entries[best].visits || (entries[k].visits == entries[best].visits && mean > best_mean))
+                              : mean > best_mean;
+      if (better) best = k;
+    }
+    if (best < 0) return kNullNode;
+    game.load_move(data(entries[best].handle).move(), result.move);
+    result.value = entries[best].sum / static_cast<double>(entries[best].visits);
+    result.move_visits = entries[best].visits;
+    return entries[best].handle;
+  }
+
+  // Step 4b: the chosen move, then the most visited children while the root's mover decides
+  // again at the root frame.
+  void principal_line(std::uint32_t chosen, Player root_player, State& tmp, MctscdResult<G>& result) noexcept {
+    result.line[0] = result.move;
+    result.line_visits[0] = result.move_visits;
+    result.line_length = 1;
+    for (std::uint32_t h = chosen; result.line_length < MctscdResult<G>::kMaxLine;) {
+      const Node& hn = node(h);
+      if (hn.player != root_player) break;
+      game.load_state(data(h).state(), tmp);
+      if (game.frame(tmp) != root_frame) break;
+      std::uint32_t next = kNullNode;
+      std::uint32_t next_visits = 0;
+      for (std::uint32_t c = hn.first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
+        const std::uint32_t v = node(c).visits.load(std::memory_order_relaxed);
+        if (v > next_visits) next = c, next_visits = v;
+      }
+      if (next == kNullNode) break;
+      result.line_visits[result.line_length] = next_visits;
+      game.load_move(data(next).move(), result.line[result.line_length++]);
+      h = next;
+    }
+  }
+
+  // Step 5: the workers' counters and the arenas' sizes.
+  void collect_stats(int depth_base, SearchStats& st) const noexcept {
+    st.worker_iterations.assign(static_cast<std::size_t>(n_workers), 0);
+    for (int w = 0; w < n_workers; ++w) {
+      const auto& ws = *workers[w];
+      st.iterations += ws.iterations;
+      st.playouts += ws.playouts;
+      st.worker_iterations[w] = ws.iterations;
+      st.max_depth = std::max(st.max_depth, ws.max_depth - depth_base);
+      st.memory_capped |= ws.capped;
+      st.aborted_iteration |= ws.aborted;
+    }
+    for (const auto& p : pools) {
+      st.nodes += p->count();
+      st.arena_bytes += p->bytes_reserved();
+    }
+  }
 };
 
 template <class G>
@@ -363,7 +534,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   im.limit_frame = frame_add(im.root_frame, params_.horizon_frames);
   result.stats.workers = n;
 
-  // The root: answer at once when the game is over or there is nothing to choose.
+  // 1. The root: answer at once when the game is over or there is nothing to choose.
   typename Impl::Worker& w0 = *im.workers[0];
   w0.state = root_state;
   bool forced = false;
@@ -373,168 +544,20 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
     result.stats.elapsed_us = clock.elapsed_us();
     return result;
   }
-
-  // Trees: reuse the subtree matching the new root when the layout is unchanged, else start fresh.
-  const std::size_t cap_per_worker = std::max<std::size_t>(params_.memory_cap_bytes / n, std::size_t{1} << 20);
-  std::size_t used = 0;
-  for (auto& p : im.pools) used += p->bytes_used();  // spare blocks kept by resets do not count
+  // 2. The trees: the subtree matching the new root, or fresh ones.
   const int trees = tree_mode ? 1 : n;
-  const bool can_reuse = params_.reuse_tree && im.tree_workers == n && im.trees_mode == params_.parallel &&
-                         used < params_.memory_cap_bytes / 2;
-  const std::uint64_t key = game.state_key(w0.state);
-  std::uint32_t new_roots[Impl::kMaxWorkers];
-  bool reuse = can_reuse;
-  for (int t = 0; t < trees && reuse; ++t) {
-    new_roots[t] = im.roots[t] == kNullNode ? kNullNode : im.match(im.roots[t], key, w0.scratch);
-    reuse = new_roots[t] != kNullNode;
-  }
-  for (int w = 0; w < n; ++w) {
-    im.pools[w]->set_cap(cap_per_worker);
-    auto& ws = *im.workers[w];
-    ws.rng.reseed(params_.seed + im.searches * 0x9E3779B97F4A7C15ull, static_cast<std::uint64_t>(w));
-    ws.iterations = ws.playouts = 0;
-    ws.max_depth = 0;
-    ws.capped = ws.aborted = false;
-  }
-  if (reuse) {
-    for (int t = 0; t < trees && reuse; ++t) {
-      // The matched node takes the observed state; its children stay, as approximations.
-      NodeData& d = im.data(new_roots[t]);
-      const std::size_t ss = game.state_bytes(w0.state);
-      unsigned char* bytes = im.pool_of(new_roots[t]).bytes(d.move_size + ss);
-      if (!bytes) {
-        reuse = false;
-        break;
-      }
-      std::copy(d.bytes, d.bytes + d.move_size, bytes);
-      game.store_state(w0.state, bytes + d.move_size);
-      d.bytes = bytes;
-      d.state_size = static_cast<std::uint32_t>(ss);
-      // Reused nodes: the whole pool when the old root itself matched (the usual case between
-      // frames and async slices); else the matched subtree, counted up to a bound so that a
-      // huge tree cannot eat the budget (the count is then a lower bound).
-      const bool same_root = im.roots[t] == new_roots[t];
-      im.roots[t] = new_roots[t];
-      result.stats.reused_nodes += same_root ? (tree_mode ? im.total_nodes() : im.pools[t]->count()) - 1
-                                             : im.subtree_size(new_roots[t], 4096) - 1;
-    }
-  }
-  if (!reuse) {
-    im.reset_trees();
-    result.stats.reused_nodes = 0;
-    for (int t = 0; t < trees; ++t) im.roots[t] = im.make_node(t, w0.state, nullptr, root_player, 0);
-  }
-  im.tree_workers = n;
-  im.trees_mode = params_.parallel;
-  ++im.searches;
-  // Depth is measured from the current root.
-  const int depth_base = im.roots[0] != kNullNode ? im.node(im.roots[0]).depth : 0;
-
-  // Run the workers (worker 0 on this thread).
-  struct Body final : Executor::Task {
-    Impl* impl = nullptr;
-    void run(int index) noexcept override { impl->run_worker(index); }
-  } body;
-  body.impl = &im;
-  bool roots_ok = true;
-  for (int t = 0; t < trees; ++t) roots_ok &= im.roots[t] != kNullNode;
-  if (roots_ok) {
-    if (n == 1) body.run(0);
-    else executor.run(n, body);
-  }
-
-  // Merge the root children of every tree by move.
-  struct Entry {
-    std::uint64_t hash;
-    std::uint64_t visits;
-    double sum, sq_sum;
-    std::uint32_t handle;
-  };
-  Entry entries[512];
-  std::uint64_t handle_visits[512];
-  int ne = 0;
-  for (int t = 0; t < trees && roots_ok; ++t)
-    for (std::uint32_t c = im.node(im.roots[t]).first_child.load(std::memory_order_acquire); c != kNullNode; c = im.node(c).next_sibling) {
-      const std::uint64_t hsh = im.data(c).move_hash;
-      int k = 0;
-      while (k < ne && entries[k].hash != hsh) ++k;
-      const std::uint64_t v = im.node(c).visits.load(std::memory_order_relaxed);
-      if (k == ne) {
-        if (ne == 512) continue;
-        entries[ne] = Entry{hsh, 0, 0.0, 0.0, c};
-        handle_visits[ne++] = v;
-      } else if (v > handle_visits[k]) {
-        entries[k].handle = c;  // the tree that visited this move most continues the line
-        handle_visits[k] = v;
-      }
-      entries[k].visits += v;
-      entries[k].sum += im.node(c).value_sum.load(std::memory_order_relaxed);
-      entries[k].sq_sum += im.data(c).value_sq_sum.load(std::memory_order_relaxed);
-    }
-  int best = -1;
-  for (int k = 0; k < ne && result.n_children < MctscdResult<G>::kMaxChildren; ++k)
-  {
-    const double nk = static_cast<double>(entries[k].visits), mean = nk > 0 ? entries[k].sum / nk : 0.0;
-    const double var = nk > 1 ? std::max(0.0, (entries[k].sq_sum - nk * mean * mean) / (nk - 1)) : 1.0;
-    result.children[result.n_children++] = {entries[k].hash, entries[k].visits, mean, std::sqrt(var)};
-  }
-  for (int k = 0; k < ne; ++k) {
-    if (entries[k].visits == 0) continue;
-    if (best < 0) {
-      best = k;
-      continue;
-    }
-    const double mean = entries[k].sum / entries[k].visits, best_mean = entries[best].sum / entries[best].visits;
-    const bool better = params_.final_choice == FinalChoice::kMostVisited
-                            ? (entries[k].visits > entries[best].visits || (entries[k].visits == entries[best].visits && mean > best_mean))
-                            : mean > best_mean;
-    if (better) best = k;
-  }
-  if (best >= 0) {
-    game.load_move(im.data(entries[best].handle).move(), result.move);
-    result.value = entries[best].sum / static_cast<double>(entries[best].visits);
-    result.move_visits = entries[best].visits;
-    result.line[0] = result.move;
-    result.line_visits[0] = entries[best].visits;
-    result.line_length = 1;
-    // The line: most visited children while the root's mover decides again at the root frame.
-    for (std::uint32_t h = entries[best].handle; result.line_length < MctscdResult<G>::kMaxLine;) {
-      const Node& hn = im.node(h);
-      if (hn.player != root_player) break;
-      game.load_state(im.data(h).state(), w0.scratch);
-      if (game.frame(w0.scratch) != im.root_frame) break;
-      std::uint32_t next = kNullNode;
-      std::uint32_t next_visits = 0;
-      for (std::uint32_t c = hn.first_child.load(std::memory_order_acquire); c != kNullNode; c = im.node(c).next_sibling) {
-        const std::uint32_t v = im.node(c).visits.load(std::memory_order_relaxed);
-        if (v > next_visits) next = c, next_visits = v;
-      }
-      if (next == kNullNode) break;
-      result.line_visits[result.line_length] = next_visits;
-      game.load_move(im.data(next).move(), result.line[result.line_length++]);
-      h = next;
-    }
-  } else {
-    game.most_probable(w0.state, result.root_moves, result.move);  // no iteration finished in time
-  }
+  result.stats.reused_nodes = im.prepare_trees(w0.state, root_player, trees, tree_mode);
+  const int depth_base = im.roots[0] != kNullNode ? im.node(im.roots[0]).depth : 0;  // depth counts from the root
+  // 3. The iterations, on every worker until the stopper says stop.
+  im.run_workers(trees, executor);
+  // 4. The root children merged over the trees; the chosen move and its principal line.
+  const std::uint32_t chosen = im.merge_root_children(trees, result);
+  if (chosen != kNullNode) im.principal_line(chosen, root_player, w0.scratch, result);
+  else game.most_probable(w0.state, result.root_moves, result.move);  // no iteration finished in time
   result.has_move = true;
-
-  auto& st = result.stats;
-  st.worker_iterations.assign(static_cast<std::size_t>(n), 0);
-  for (int w = 0; w < n; ++w) {
-    const auto& ws = *im.workers[w];
-    st.iterations += ws.iterations;
-    st.playouts += ws.playouts;
-    st.worker_iterations[w] = ws.iterations;
-    st.max_depth = std::max(st.max_depth, ws.max_depth - depth_base);
-    st.memory_capped |= ws.capped;
-    st.aborted_iteration |= ws.aborted;
-  }
-  for (auto& p : im.pools) {
-    st.nodes += p->count();
-    st.arena_bytes += p->bytes_reserved();
-  }
-  st.elapsed_us = clock.elapsed_us();
+  // 5. Statistics.
+  im.collect_stats(depth_base, result.stats);
+  result.stats.elapsed_us = clock.elapsed_us();
   return result;
 }
 
