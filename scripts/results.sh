@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the tables of docs/results.md: arena matches over every bundled mirror scenario.
+# Reproduces the tables of docs/results.md: matches over every bundled mirror scenario.
 # Usage: scripts/results.sh BUDGET_MS GAMES [OUT_DIR] [pairings|time|threads]   (needs a release build)
 # BIN=path overrides the binary, JOBS the games played at once, SCENARIOS the scenario files.
 set -euo pipefail
@@ -12,7 +12,7 @@ for f in ${SCENARIOS:-data/scenarios/*-mirror.json}; do SC+=(--scenario "$f"); d
 run() {  # name a b [extra...]; A_MS overrides player A's budget
   local name=$1 a=$2 b=$3; shift 3
   echo "== $name: $a vs $b, $N games, ${A_MS:-$B} ms" >&2
-  "$BIN" arena "${SC[@]}" --a "$a" --b "$b" --games "$N" --budget-ms "${A_MS:-$B}" --jobs "${JOBS:-2}" --combat-noise 0.1 --travel-noise 0.1 \
+  "$BIN" match "${SC[@]}" --a "$a" --b "$b" --games "$N" --budget-ms "${A_MS:-$B}" --jobs "${JOBS:-2}" --combat-noise 0.1 --travel-noise 0.1 \
     --log "$OUT/$name-${B}ms.jsonl" --json --quiet "$@" > "$OUT/$name-${B}ms.json"
 }
 case "${4:-pairings}" in

@@ -78,7 +78,7 @@ add_library(staralgo_planner STATIC
   planner/scripted_strategies.cpp
   planner/planner.cpp
   planner/scenario.cpp
-  planner/arena.cpp)
+  planner/match.cpp)
 add_library(staralgo::planner ALIAS staralgo_planner)
 target_include_directories(staralgo_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/planner)
 target_link_libraries(staralgo_planner PUBLIC staralgo_sched staralgo_mapping staralgo_model

@@ -23,7 +23,7 @@ staralgo_test(model_tests
   LIBS staralgo::model)
 staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo::mapping)
 staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/negamax_toy_test.cpp search/search_steps_test.cpp LIBS staralgo::sched LABEL "unit;parallel")
-staralgo_test(planner_tests SOURCES planner/planner_test.cpp planner/scenario_test.cpp planner/arena_test.cpp search/rts_search_test.cpp
+staralgo_test(planner_tests SOURCES planner/planner_test.cpp planner/scenario_test.cpp planner/match_test.cpp search/rts_search_test.cpp
   LIBS staralgo::planner LABEL "unit;parallel")
 
 # The CLI end to end: the behaviour signature (see docs/benchmarks.md for when to update it),
@@ -36,8 +36,8 @@ if(TARGET staralgo)
   set_tests_properties(cli.plan_json PROPERTIES PASS_REGULAR_EXPRESSION "\"algorithm\":\"mctscd\",.*\"plan\":\\[\\{\"squad\":1,.*\"stats\":\\{\"iterations\":200")
   add_test(NAME cli.plan_negamax COMMAND ${SA} plan --scenario ${SC}/destination-small.json --algo negamax --budget-ms 5 --json)
   set_tests_properties(cli.plan_negamax PROPERTIES PASS_REGULAR_EXPRESSION "\"tt_hits\"")
-  add_test(NAME cli.arena_json COMMAND ${SA} arena --scenario ${SC}/fightingspirit-small.json --a attack-nearest --b hold --games 2 --budget-ms 0 --iterations 1 --json --quiet)
-  set_tests_properties(cli.arena_json PROPERTIES PASS_REGULAR_EXPRESSION "\"games\":2,\"a_wins\":[0-9]+,\"b_wins\":[0-9]+,\"draws\":[0-9]+,\"score_a\":.*\"ci95\":\\[.*\"elo\"")
+  add_test(NAME cli.match_json COMMAND ${SA} match --scenario ${SC}/fightingspirit-small.json --a attack-nearest --b hold --games 2 --budget-ms 0 --iterations 1 --json --quiet)
+  set_tests_properties(cli.match_json PROPERTIES PASS_REGULAR_EXPRESSION "\"games\":2,\"a_wins\":[0-9]+,\"b_wins\":[0-9]+,\"draws\":[0-9]+,\"score_a\":.*\"ci95\":\\[.*\"elo\"")
   add_test(NAME cli.bad_scenario_fails COMMAND ${SA} plan --scenario ${PROJECT_SOURCE_DIR}/data/units/bw_units.csv --map ${PROJECT_SOURCE_DIR}/data/maps/sscait/Jade.map)
   set_tests_properties(cli.bad_scenario_fails PROPERTIES PASS_REGULAR_EXPRESSION "staralgo: error: .*malformed JSON")
   add_test(NAME cli.unknown_algorithm_fails COMMAND ${SA} plan --scenario ${SC}/destination-small.json --algo alphago)
@@ -47,6 +47,6 @@ if(TARGET staralgo)
   set_tests_properties(cli.algorithms_lists_keys PROPERTIES PASS_REGULAR_EXPRESSION "negamax-classic.*depth=2.*simulate-retreat.*threads=1")
   add_test(NAME cli.unknown_key_fails COMMAND ${SA} plan --scenario ${SC}/destination-small.json --algo negamax:policy=ucb1)
   set_tests_properties(cli.unknown_key_fails PROPERTIES PASS_REGULAR_EXPRESSION "negamax has no key 'policy' \\(its keys: depth")
-  set_tests_properties(cli.bench_signature cli.plan_json cli.plan_negamax cli.arena_json cli.bad_scenario_fails
+  set_tests_properties(cli.bench_signature cli.plan_json cli.plan_negamax cli.match_json cli.bad_scenario_fails
                        cli.unknown_algorithm_fails cli.algorithms_lists_keys cli.unknown_key_fails PROPERTIES LABELS "unit;cli" TIMEOUT 300)
 endif()

@@ -18,7 +18,7 @@ Command register_combat(CLI::App& app);
 Command register_fidelity(CLI::App& app);
 Command register_map(CLI::App& app);
 Command register_plan(CLI::App& app);
-Command register_arena(CLI::App& app);
+Command register_match(CLI::App& app);
 Command register_bench(CLI::App& app);
 Command register_algorithms(CLI::App& app);
 

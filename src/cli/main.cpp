@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
       staralgo::cli::register_fidelity(app),
       staralgo::cli::register_map(app),
       staralgo::cli::register_plan(app),
-      staralgo::cli::register_arena(app),
+      staralgo::cli::register_match(app),
       staralgo::cli::register_bench(app),
       staralgo::cli::register_algorithms(app),
   };

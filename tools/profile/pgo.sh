@@ -23,7 +23,7 @@ for s in data/scenarios/*.json; do
   "$BUILD/src/cli/staralgo" plan --scenario "$s" --budget-ms 0 --iterations 1500 >/dev/null
   "$BUILD/src/cli/staralgo" plan --scenario "$s" --algo negamax --budget-ms 0 --iterations 20000 >/dev/null
 done
-"$BUILD/src/cli/staralgo" arena --scenario data/scenarios/fightingspirit-mirror.json --a mctscd --b simulate-retreat \
+"$BUILD/src/cli/staralgo" match --scenario data/scenarios/fightingspirit-mirror.json --a mctscd --b simulate-retreat \
   --games 2 --budget-ms 0 --iterations 100 --quiet >/dev/null
 cmake "$BUILD" -DSTARALGO_PGO=use >/dev/null
 cmake --build "$BUILD" --target staralgo -j2

@@ -1,10 +1,10 @@
-// The arena: determinism under iteration caps, the obvious outcome of an attack against a
+// Matches: determinism under iteration caps, the obvious outcome of an attack against a
 // planner that only holds, production, and the match summary.
 #include <gtest/gtest.h>
 
 #include "model/test_graphs.h"
 #include "staralgo/core/error.h"
-#include "staralgo/planner/arena.h"
+#include "staralgo/planner/match.h"
 
 namespace staralgo::planner {
 namespace {
@@ -26,8 +26,8 @@ PlannerConfig algo(const char* name) {
   return c;
 }
 
-ArenaConfig capped(std::uint64_t iterations) {
-  ArenaConfig c;
+MatchConfig capped(std::uint64_t iterations) {
+  MatchConfig c;
   c.budget_ms = 0;
   c.iterations = iterations;
   c.combat_noise = 0.1;
@@ -35,7 +35,7 @@ ArenaConfig capped(std::uint64_t iterations) {
   return c;
 }
 
-TEST(Arena, AttackBeatsHoldWhenAttackingWins) {
+TEST(Match, AttackBeatsHoldWhenAttackingWins) {
   const model::RegionGraph g = test::grid_graph();
   const Scenario s = lopsided(g);
   const GameRecord r = play_game(s, g, algo("attack-nearest"), algo("hold"), 0, capped(1));
@@ -48,7 +48,7 @@ TEST(Arena, AttackBeatsHoldWhenAttackingWins) {
   EXPECT_TRUE(h.by_limit);
 }
 
-TEST(Arena, SearchPlayersBeatHoldToo) {
+TEST(Match, SearchPlayersBeatHoldToo) {
   const model::RegionGraph g = test::grid_graph();
   const Scenario s = lopsided(g);
   for (const char* a : {"mctscd", "negamax", "simulate-retreat"}) {
@@ -57,7 +57,7 @@ TEST(Arena, SearchPlayersBeatHoldToo) {
   }
 }
 
-TEST(Arena, CappedGamesAreDeterministic) {
+TEST(Match, CappedGamesAreDeterministic) {
   const model::RegionGraph g = test::grid_graph();
   const Scenario s = lopsided(g);
   const GameRecord a = play_game(s, g, algo("mctscd"), algo("random"), 1, capped(20));
@@ -68,7 +68,7 @@ TEST(Arena, CappedGamesAreDeterministic) {
   EXPECT_EQ(a.a_iterations, b.a_iterations);
 }
 
-TEST(Arena, MatchesAlternateSidesAndSummarize) {
+TEST(Match, MatchesAlternateSidesAndSummarize) {
   const model::RegionGraph g = test::grid_graph();
   MatchPlan mp;
   mp.scenarios = {lopsided(g)};
@@ -98,7 +98,7 @@ TEST(Arena, MatchesAlternateSidesAndSummarize) {
   for (int i = 0; i < 6; ++i) EXPECT_EQ(s.records[i].frames, r.records[i].frames);
 }
 
-TEST(Arena, SummaryMath) {
+TEST(Match, SummaryMath) {
   MatchResult r;
   for (int w : {0, 0, 0, 1, -1}) {
     GameRecord g;
@@ -115,16 +115,16 @@ TEST(Arena, SummaryMath) {
   EXPECT_GT(r.ci95_high, 0.7);
 }
 
-TEST(Arena, BadConfigurationsAreNamed) {
+TEST(Match, BadConfigurationsAreNamed) {
   const model::RegionGraph g = test::grid_graph();
   const Scenario s = lopsided(g);
-  ArenaConfig c;
+  MatchConfig c;
   c.budget_ms = 0;
   EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 0, c), InvalidArgument);
-  c = ArenaConfig{};
+  c = MatchConfig{};
   c.decision_interval = 0;
   EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 0, c), InvalidArgument);
-  EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 2, ArenaConfig{}), InvalidArgument);
+  EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 2, MatchConfig{}), InvalidArgument);
 }
 
 }  // namespace

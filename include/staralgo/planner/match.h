@@ -1,4 +1,4 @@
-// Arena: whole games on the abstract model between two planner configurations, so planners live
+// Match: whole games on the abstract model between two planner configurations, so planners live
 // with the consequences of their plans — reproducibly.
 //
 // The world is a GameState advanced by its own ForwardModel (its combat model may differ from
@@ -23,7 +23,7 @@
 
 namespace staralgo::planner {
 
-struct ArenaConfig {
+struct MatchConfig {
   Frame decision_interval = 24;     ///< frames between planner calls (24 = 1 s)
   double budget_ms = 5;             ///< wall-clock budget per call (0: none)
   double budget_b_ms = -1;          ///< player B's budget when different (< 0: budget_ms)
@@ -56,7 +56,7 @@ struct GameRecord {
   std::uint64_t a_iterations = 0, b_iterations = 0;
   std::int64_t a_max_us = 0, b_max_us = 0;      ///< slowest planner call of each side after the first
   std::int64_t a_first_us = 0, b_first_us = 0;  ///< the first call (builds the model and arenas)
-  /// With ArenaConfig::trace: one line per decision and side — frame, side, the world's groups
+  /// With MatchConfig::trace: one line per decision and side — frame, side, the world's groups
   /// (type x count @ region, order) and the orders applied.
   std::vector<std::string> trace;
 };
@@ -72,7 +72,7 @@ struct MatchResult {
 /// Plays one game: player A (config `a`) takes scenario side `a_side`. Deterministic for a
 /// seed when both budgets are iteration caps (budget_ms = 0).
 GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, const PlannerConfig& a,
-                     const PlannerConfig& b, int a_side, const ArenaConfig& config);
+                     const PlannerConfig& b, int a_side, const MatchConfig& config);
 
 struct MatchPlan {
   std::vector<Scenario> scenarios;              ///< games cycle through them (pairs of swapped sides)
@@ -85,7 +85,7 @@ struct MatchPlan {
 
 /// Plays `games` games: game i uses scenario (i / 2) % n, seed config.seed + i / 2, and A takes
 /// side i % 2 (so every seed is played from both sides).
-MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const PlannerConfig& b, const ArenaConfig& config);
+MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const PlannerConfig& b, const MatchConfig& config);
 
 /// Score, confidence interval and Elo of a result's records (fills the summary fields).
 void summarize(MatchResult& r);

@@ -1,4 +1,4 @@
-#include "staralgo/planner/arena.h"
+#include "staralgo/planner/match.h"
 
 #include <fmt/format.h>
 
@@ -16,9 +16,9 @@
 
 namespace staralgo::planner {
 
-void ArenaConfig::validate() const {
+void MatchConfig::validate() const {
   auto bad = [](const char* field, auto v, const char* why) {
-    throw InvalidArgument(fmt::format("ArenaConfig.{} = {}: {}", field, v, why));
+    throw InvalidArgument(fmt::format("MatchConfig.{} = {}: {}", field, v, why));
   };
   if (decision_interval < 1 || decision_interval > 24 * 60) bad("decision_interval", decision_interval, "must be in 1..1440 frames");
   if (!(budget_ms >= 0 && budget_ms <= 60000)) bad("budget_ms", budget_ms, "must be in [0, 60000]");
@@ -42,7 +42,7 @@ Player player_of(int side) { return side == 0 ? Player::kMax : Player::kMin; }
 
 class Game {
  public:
-  Game(const Scenario& sc, const model::RegionGraph& graph, const ArenaConfig& cfg)
+  Game(const Scenario& sc, const model::RegionGraph& graph, const MatchConfig& cfg)
       : sc_(sc), cfg_(cfg), cat_(model::UnitCatalog::standard()),
         wm_(cat_, graph, {sc.sides[0].upgrades, sc.sides[1].upgrades}, cfg.world), rng_(cfg.seed, 0xA2E7A) {
     w_.set_frame(sc.frame);
@@ -110,7 +110,7 @@ class Game {
     if (u.hit_points || u.shields)
       g.hp = std::max<HitPoints>(1, hp_from_points(u.hit_points.value_or(static_cast<float>(t.hit_points)) +
                                                    u.shields.value_or(static_cast<float>(t.shields))));
-    if (!w_.add(g)) throw CapacityError(fmt::format("arena: scenario '{}' needs more than {} groups", sc_.name, model::kMaxGroups));
+    if (!w_.add(g)) throw CapacityError(fmt::format("match: scenario '{}' needs more than {} groups", sc_.name, model::kMaxGroups));
   }
 
   SearchBudget budget(bool player_b) const {
@@ -273,7 +273,7 @@ class Game {
   }
 
   const Scenario& sc_;
-  const ArenaConfig& cfg_;
+  const MatchConfig& cfg_;
   const model::UnitCatalog& cat_;
   model::ForwardModel wm_;
   GameState w_;
@@ -284,7 +284,7 @@ class Game {
 }  // namespace
 
 GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, const PlannerConfig& a, const PlannerConfig& b,
-                     int a_side, const ArenaConfig& config) {
+                     int a_side, const MatchConfig& config) {
   config.validate();
   if (a_side != 0 && a_side != 1) throw InvalidArgument(fmt::format("play_game: a_side {} is not 0 or 1", a_side));
   Planner pa(graph, a), pb(graph, b);
@@ -311,7 +311,7 @@ void summarize(MatchResult& r) {
   r.elo = std::clamp(-400.0 * std::log10(1.0 / s - 1.0), -800.0, 800.0);
 }
 
-MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const PlannerConfig& b, const ArenaConfig& config) {
+MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const PlannerConfig& b, const MatchConfig& config) {
   config.validate();
   a.validate();
   b.validate();
@@ -323,7 +323,7 @@ MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const Plan
   // Game i: scenario (i / 2) % n, world seed config.seed + i / 2, A on side i % 2.
   auto play_one = [&](int i) {
     const std::size_t sc = static_cast<std::size_t>(i / 2) % plan.scenarios.size();
-    ArenaConfig c = config;
+    MatchConfig c = config;
     c.seed = config.seed + static_cast<std::uint64_t>(i / 2);
     PlannerConfig pa = a, pb = b;
     pa.seed = a.seed + static_cast<std::uint64_t>(i);

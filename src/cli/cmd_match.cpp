@@ -1,4 +1,4 @@
-// `staralgo arena --scenario S.json [--scenario ...] [--map FILE] --a SPEC --b SPEC --games N
+// `staralgo match --scenario S.json [--scenario ...] [--map FILE] --a SPEC --b SPEC --games N
 //  --budget-ms B [--iterations N] [--threads T] [--seed S] [--interval K] [--jobs J]
 //  [--world-combat M] [--combat-noise X] [--travel-noise X] [--log games.jsonl] [--json]`
 #include <fmt/format.h>
@@ -13,13 +13,13 @@
 #include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/core/clock.h"
 #include "staralgo/core/error.h"
-#include "staralgo/planner/arena.h"
+#include "staralgo/planner/match.h"
 
 namespace staralgo::cli {
 
 namespace {
 
-struct ArenaOptions {
+struct MatchOptions {
   std::vector<std::string> scenarios;
   std::string map, a = "mctscd", b = "attack-nearest", world_combat, log, trace;
   int games = 10, threads = 0, jobs = 1, interval = 24;
@@ -37,28 +37,31 @@ model::CombatModelKind parse_combat(const std::string& s) {
   throw InvalidArgument(fmt::format("--world-combat '{}': expected sustained, decreased or lanchester", s));
 }
 
-int run_arena(const ArenaOptions& o) {
-  planner::MatchPlan mp;
+// The scenarios and their maps (each map loaded once).
+struct Loaded {
+  planner::MatchPlan plan;
   std::vector<std::unique_ptr<MapSource>> maps;
+};
+
+void load_scenarios(const MatchOptions& o, Loaded& out) {
   for (const std::string& path : o.scenarios) {
     const std::string map_path = pick_map(o.scenarios.size() == 1 ? o.map : std::string(), path);
     MapSource* m = nullptr;
-    for (auto& have : maps)
+    for (auto& have : out.maps)
       if (have->path == map_path) m = have.get();
     if (!m) {
-      maps.push_back(std::make_unique<MapSource>(load_map_source(map_path)));
-      m = maps.back().get();
+      out.maps.push_back(std::make_unique<MapSource>(load_map_source(map_path)));
+      m = out.maps.back().get();
     }
-    mp.scenarios.push_back(planner::load_scenario(path, m->graph));
-    mp.graphs.push_back(&m->graph);
+    out.plan.scenarios.push_back(planner::load_scenario(path, m->graph));
+    out.plan.graphs.push_back(&m->graph);
   }
-  mp.games = o.games;
-  mp.jobs = o.jobs;
-  planner::PlannerConfig a, b;
-  a.algorithm = o.a;
-  b.algorithm = o.b;
-  if (o.threads > 0) a.threads = b.threads = o.threads;
-  planner::ArenaConfig cfg;
+  out.plan.games = o.games;
+  out.plan.jobs = o.jobs;
+}
+
+planner::MatchConfig match_config(const MatchOptions& o) {
+  planner::MatchConfig cfg;
   cfg.budget_ms = o.budget_ms;
   cfg.budget_b_ms = o.budget_b_ms;
   cfg.iterations = o.iterations;
@@ -72,47 +75,42 @@ int run_arena(const ArenaOptions& o) {
   cfg.observe_orders = !o.no_orders;
   cfg.observe_production = !o.no_production;
   cfg.world.convoy = !o.no_convoy;
+  return cfg;
+}
 
-  const std::int64_t t0 = now_ns();
-  mp.progress = [&](const planner::MatchResult& r, int total) {
-    if (o.quiet) return;
-    const double elapsed = (now_ns() - t0) / 1e9;
-    const double left = r.games ? elapsed / r.games * (total - r.games) : 0;
-    std::fprintf(stderr, "\rarena: %d/%d games  A %d  B %d  draws %d  score %.3f  elapsed %.0f s  left ~%.0f s   ", r.games, total,
-                 r.a_wins, r.b_wins, r.draws, r.score_a, elapsed, left);
-    if (r.games == total) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  };
-  const planner::MatchResult r = planner::play_match(mp, a, b, cfg);
+void write_log(const std::string& path, const planner::MatchResult& r) {
+  std::ofstream f(path);
+  if (!f) throw Error(fmt::format("{}: cannot write the game log", path));
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    const auto& g = r.records[i];
+    nlohmann::ordered_json j = {{"game", i},           {"scenario", g.scenario},   {"seed", g.seed},
+                                {"a_side", g.a_side},  {"winner", g.winner == 0 ? "A" : g.winner == 1 ? "B" : "draw"},
+                                {"frames", g.frames},  {"by_limit", g.by_limit},   {"balance_a", g.balance_a},
+                                {"decisions", g.decisions}, {"a_iterations", g.a_iterations}, {"b_iterations", g.b_iterations},
+                                {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us},
+                                {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us}};
+    f << j.dump() << "\n";
+  }
+}
 
-  if (!o.log.empty()) {
-    std::ofstream f(o.log);
-    if (!f) throw Error(fmt::format("{}: cannot write the game log", o.log));
-    for (std::size_t i = 0; i < r.records.size(); ++i) {
-      const auto& g = r.records[i];
-      nlohmann::ordered_json j = {{"game", i},           {"scenario", g.scenario},   {"seed", g.seed},
-                                  {"a_side", g.a_side},  {"winner", g.winner == 0 ? "A" : g.winner == 1 ? "B" : "draw"},
-                                  {"frames", g.frames},  {"by_limit", g.by_limit},   {"balance_a", g.balance_a},
-                                  {"decisions", g.decisions}, {"a_iterations", g.a_iterations}, {"b_iterations", g.b_iterations},
-                                  {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us},
-                                  {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us}};
-      f << j.dump() << "\n";
-    }
+void write_trace(const std::string& path, const planner::MatchResult& r) {
+  std::ofstream f(path);
+  if (!f) throw Error(fmt::format("{}: cannot write the trace", path));
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    f << "# game " << i << " (" << r.records[i].scenario << ", A on side " << r.records[i].a_side << ")\n";
+    for (const auto& line : r.records[i].trace) f << line << "\n";
   }
-  if (!o.trace.empty()) {
-    std::ofstream f(o.trace);
-    if (!f) throw Error(fmt::format("{}: cannot write the trace", o.trace));
-    for (std::size_t i = 0; i < r.records.size(); ++i) {
-      f << "# game " << i << " (" << r.records[i].scenario << ", A on side " << r.records[i].a_side << ")\n";
-      for (const auto& line : r.records[i].trace) f << line << "\n";
-    }
-  }
+}
+
+void print_result(const MatchOptions& o, const planner::MatchResult& r) {
   std::int64_t a_max = 0, b_max = 0;
   std::uint64_t a_it = 0, b_it = 0, decisions = 0;
   for (const auto& g : r.records) {
     a_max = std::max(a_max, g.a_max_us), b_max = std::max(b_max, g.b_max_us);
     a_it += g.a_iterations, b_it += g.b_iterations, decisions += static_cast<std::uint64_t>(g.decisions);
   }
+  const double a_per_call = decisions ? static_cast<double>(a_it) / decisions : 0.0;
+  const double b_per_call = decisions ? static_cast<double>(b_it) / decisions : 0.0;
   if (o.json) {
     nlohmann::ordered_json j;
     j["a"] = o.a;
@@ -128,28 +126,51 @@ int run_arena(const ArenaOptions& o) {
     j["ci95"] = {r.ci95_low, r.ci95_high};
     j["elo"] = r.elo;
     j["decisions"] = decisions;
-    j["a_iterations_per_call"] = decisions ? static_cast<double>(a_it) / decisions : 0.0;
-    j["b_iterations_per_call"] = decisions ? static_cast<double>(b_it) / decisions : 0.0;
+    j["a_iterations_per_call"] = a_per_call;
+    j["b_iterations_per_call"] = b_per_call;
     j["a_max_call_us"] = a_max;
     j["b_max_call_us"] = b_max;
     fmt::print("{}\n", j.dump());
-    return 0;
+    return;
   }
   fmt::print("A = {}  vs  B = {}: {} games, budget {} ms{}\n", o.a, o.b, r.games, o.budget_ms,
              o.iterations ? fmt::format(", {} iterations", o.iterations) : "");
   fmt::print("A wins {}, B wins {}, draws {}; score A {:.3f} (95% CI {:.3f}..{:.3f}), Elo {:+.0f}\n", r.a_wins, r.b_wins, r.draws,
              r.score_a, r.ci95_low, r.ci95_high, r.elo);
-  fmt::print("per call: A {:.0f} iterations (slowest {} us), B {:.0f} iterations (slowest {} us)\n",
-             decisions ? static_cast<double>(a_it) / decisions : 0.0, a_max, decisions ? static_cast<double>(b_it) / decisions : 0.0,
-             b_max);
+  fmt::print("per call: A {:.0f} iterations (slowest {} us), B {:.0f} iterations (slowest {} us)\n", a_per_call, a_max, b_per_call, b_max);
+}
+
+int run_match(const MatchOptions& o) {
+  Loaded loaded;
+  load_scenarios(o, loaded);
+  planner::PlannerConfig a, b;
+  a.algorithm = o.a;
+  b.algorithm = o.b;
+  if (o.threads > 0) a.threads = b.threads = o.threads;
+  const planner::MatchConfig cfg = match_config(o);
+  const std::int64_t t0 = now_ns();
+  loaded.plan.progress = [&](const planner::MatchResult& r, int total) {
+    if (o.quiet) return;
+    const double elapsed = (now_ns() - t0) / 1e9;
+    const double left = r.games ? elapsed / r.games * (total - r.games) : 0;
+    std::fprintf(stderr, "\rmatch: %d/%d games  A %d  B %d  draws %d  score %.3f  elapsed %.0f s  left ~%.0f s   ", r.games, total,
+                 r.a_wins, r.b_wins, r.draws, r.score_a, elapsed, left);
+    if (r.games == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+  const planner::MatchResult r = planner::play_match(loaded.plan, a, b, cfg);
+  if (!o.log.empty()) write_log(o.log, r);
+  if (!o.trace.empty()) write_trace(o.trace, r);
+  print_result(o, r);
   return 0;
 }
 
 }  // namespace
 
-Command register_arena(CLI::App& app) {
-  auto o = std::make_shared<ArenaOptions>();
-  auto* sub = app.add_subcommand("arena", "Play games between two planners on the abstract model");
+Command register_match(CLI::App& app) {
+  auto o = std::make_shared<MatchOptions>();
+  auto* sub = app.add_subcommand("match", "Play games between two planners on the abstract model (alias: arena)");
+  sub->alias("arena");
   sub->add_option("--scenario", o->scenarios, "Scenario JSON (repeat for several; games cycle through them)")->required();
   sub->add_option("--map", o->map, "Map for a single scenario (default: the scenario's own)");
   sub->add_option("--a", o->a, "Player A: name[:key=value,...] ('staralgo algorithms' lists the keys)");
@@ -173,7 +194,7 @@ Command register_arena(CLI::App& app) {
   sub->add_flag("--no-convoy", o->no_convoy, "The world moves each group at its own speed (no convoys)");
   sub->add_flag("--quiet", o->quiet, "No progress line");
   sub->add_flag("--json", o->json, "Print JSON");
-  return {sub, [o] { return run_arena(*o); }};
+  return {sub, [o] { return run_match(*o); }};
 }
 
 }  // namespace staralgo::cli
