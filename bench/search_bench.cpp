@@ -83,10 +83,11 @@ double raw_rate(Problem& p, int threads, double ms) {
     }
     total += n;
   };
-  std::vector<std::thread> ts;
-  for (int w = 1; w < threads; ++w) ts.emplace_back(body, w);
+  std::thread ts[16];  // a fixed array: GCC 12 warns a false null dereference on vector<thread>
+  const int extra = std::min(threads, 16) - 1;
+  for (int w = 1; w <= extra; ++w) ts[w - 1] = std::thread(body, w);
   body(0);
-  for (auto& t : ts) t.join();
+  for (int w = 0; w < extra; ++w) ts[w].join();
   return static_cast<double>(total.load()) / ((now_ns() - t0) / 1e9);
 }
 

@@ -58,16 +58,16 @@ add_library(staralgo_search STATIC search/mctscd_params.cpp search/negamax_param
 add_library(staralgo::search ALIAS staralgo_search)
 target_link_libraries(staralgo_search PUBLIC staralgo_core PRIVATE staralgo_warnings fmt::fmt)
 
-# ---- sched: thread backends and frame budgets --------------------------------------------------
+# ---- sched: thread backends (executors) --------------------------------------------------------
 add_library(staralgo_sched STATIC sched/executors.cpp)
 add_library(staralgo::sched ALIAS staralgo_sched)
-target_link_libraries(staralgo_sched PUBLIC staralgo_search PRIVATE staralgo_warnings fmt::fmt)
+target_link_libraries(staralgo_sched PUBLIC staralgo_core PRIVATE staralgo_warnings fmt::fmt)
 if(STARALGO_WITH_TBB)
   target_compile_definitions(staralgo_sched PRIVATE STARALGO_WITH_TBB=1)
   target_link_libraries(staralgo_sched PRIVATE TBB::tbb)
 endif()
 
-# ---- planner: the bot-facing API, scenarios and the arena -------------------------------------
+# ---- planner: the bot-facing API, algorithm registry, scenarios and matches -------------------
 add_library(staralgo_planner STATIC
   planner/root_state.cpp
   planner/algorithm_registry.cpp
@@ -81,7 +81,9 @@ add_library(staralgo_planner STATIC
   planner/match.cpp)
 add_library(staralgo::planner ALIAS staralgo_planner)
 target_include_directories(staralgo_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/planner)
-target_link_libraries(staralgo_planner PUBLIC staralgo_sched staralgo_mapping staralgo_model
+# The planner includes search (engines, stats), sched (executors) and model; not mapping (a bot or
+# the CLI brings its own region graph; the umbrella target links mapping for them).
+target_link_libraries(staralgo_planner PUBLIC staralgo_search staralgo_sched staralgo_model
                       PRIVATE staralgo_warnings fmt::fmt nlohmann_json::nlohmann_json)
 
 # ---- umbrella --------------------------------------------------------------------------------

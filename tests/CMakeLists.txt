@@ -15,16 +15,16 @@ function(staralgo_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 
-staralgo_test(core_tests SOURCES core/arena_test.cpp core/rng_test.cpp LIBS staralgo::core)
+staralgo_test(core_tests SOURCES core/arena_test.cpp core/rng_test.cpp core/check_test.cpp LIBS staralgo::core)
 staralgo_test(model_tests
   SOURCES model/catalog_test.cpp model/damage_test.cpp model/combat_scenarios_test.cpp
           model/region_graph_test.cpp model/forward_model_test.cpp model/fidelity_test.cpp
           model/action_test.cpp model/squad_scripts_test.cpp
   LIBS staralgo::model)
 staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo::mapping)
-staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/negamax_toy_test.cpp search/search_steps_test.cpp LIBS staralgo::sched LABEL "unit;parallel")
+staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/negamax_toy_test.cpp search/search_steps_test.cpp LIBS staralgo::search staralgo::sched LABEL "unit;parallel")
 staralgo_test(planner_tests SOURCES planner/planner_test.cpp planner/scenario_test.cpp planner/match_test.cpp search/rts_search_test.cpp
-  LIBS staralgo::planner LABEL "unit;parallel")
+  LIBS staralgo::planner staralgo::mapping LABEL "unit;parallel")
 
 # The CLI end to end: the behaviour signature (see docs/benchmarks.md for when to update it),
 # a JSON plan and arena on bundled data, and clean failures on bad input.
@@ -50,3 +50,10 @@ if(TARGET staralgo)
   set_tests_properties(cli.bench_signature cli.plan_json cli.plan_negamax cli.match_json cli.bad_scenario_fails
                        cli.unknown_algorithm_fails cli.algorithms_lists_keys cli.unknown_key_fails PROPERTIES LABELS "unit;cli" TIMEOUT 300)
 endif()
+
+# The layer check catches what it promises: a lower layer including a higher one however the
+# include is spaced, and includes through "../" (tests/fixtures/bad_layers).
+add_test(NAME layers.check_catches_violations
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_layers -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+set_tests_properties(layers.check_catches_violations PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "spaced.h: layer 'model' includes layer 'planner'.*relative.cpp: includes through '../'")

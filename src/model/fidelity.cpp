@@ -102,7 +102,7 @@ std::vector<FidelityReport> evaluate_fidelity(const UnitCatalog& catalog, const 
       const std::string category = j.value("category", std::string("uncategorised"));
       for (std::size_t i = 0; i < predictors.size(); ++i) {
         const auto& p = predictors[i];
-        std::string predicted;
+        const char* predicted = "draw";  // a literal, not a std::string (GCC 12's -Wrestrict false positive)
         if (p.naive) {
           const double sa = naive_strength(catalog, a), sb = naive_strength(catalog, b);
           predicted = sa > sb ? "a" : (sb > sa ? "b" : "draw");

@@ -145,7 +145,7 @@ UnitCatalog UnitCatalog::from_csv(std::string_view units_csv, std::string_view w
                      !subunit && id != kInterceptor && id != kScarab && id != kSpiderMine && id != kNuke;
   }
 
-  // Special attackers, as they fight (reference section 8.2, with the [FIX]es of 8.4).
+  // Special attackers, as they fight (docs/algorithms.md, "Damage and special attackers").
   auto& types = cat.types_;
   if (types[kFirebat].valid() && types[kFirebat].ground.present())
     types[kFirebat].ground.hits = 2;  // units.dat says 3; Brood War fires 2 x 8 per attack

@@ -85,7 +85,7 @@ class ParamSchema {
     info.max = 1;
     info.help = help;
     S defaults{};
-    info.default_value = field(defaults) ? "1" : "0";
+    info.default_value.push_back(field(defaults) ? '1' : '0');  // (assigning a literal trips GCC 12's -Wrestrict false positive)
     add(std::move(info), [field](S& s, const SpecSetting& v) { field(s) = v.number != 0; });
     return *this;
   }

@@ -25,7 +25,10 @@ void add_portfolio_keys(ParamSchema<S>& schema, ActionsField actions, PortfolioF
   for (int sc = 1; sc < model::kScriptCount; ++sc) list.choices.emplace_back(model::to_string(static_cast<model::Script>(sc)));
   S defaults{};
   for (int sc = 1; sc < model::kScriptCount; ++sc)
-    if (portfolio(defaults).scripts.enabled >> sc & 1) list.default_value += (list.default_value.empty() ? "" : "+") + list.choices[sc - 1];
+    if (portfolio(defaults).scripts.enabled >> sc & 1) {
+      if (!list.default_value.empty()) list.default_value += '+';
+      list.default_value += list.choices[sc - 1];
+    }
   schema.custom(std::move(list), [portfolio](S& s, const SpecSetting& v) {
     std::uint8_t mask = 0;
     for (int m : v.members) mask = static_cast<std::uint8_t>(mask | (1u << (m + 1)));

@@ -1,8 +1,9 @@
 // Arena: a bump allocator that hands out memory from large blocks and frees it all at once.
 //
 // Ownership: the arena owns its blocks; objects placed in it must be trivially destructible (the
-// search stores nodes and game states here). `reset()` keeps the first block and drops the rest,
-// so a warm arena reused frame after frame allocates nothing. A byte cap bounds the total block
+// search stores nodes and game states here). `reset()` drops the contents but keeps the blocks
+// (standard-size ones as spares, reused before new ones are requested; oversized ones are freed),
+// so a warm arena reused frame after frame allocates nothing; `release()` returns them. A byte cap bounds the total block
 // bytes: `allocate` returns nullptr instead of exceeding it (the caller degrades, e.g. the search
 // stops expanding). Blocks come from a private mimalloc heap when the library is built with
 // STARALGO_WITH_MIMALLOC, else from operator new. Not thread-safe: one arena per worker.

@@ -1,5 +1,5 @@
 // BiasPolicy: the Naive-Bayes "squad action" model learned from professional replays by Uriarte
-// & Ontanon (AIIDE 2016), as shipped in the original (reference 2.5 and appendix A).
+// & Ontanon (AIIDE 2016), as shipped in the original (docs/algorithms.md, "The learned prior").
 //
 // Each action of a group maps to one of 18 types: Idle, Attack, or Move with four feature bits
 // (to a region holding a friend, holding an enemy, towards the own base, towards the enemy

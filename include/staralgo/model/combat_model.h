@@ -1,6 +1,7 @@
 // Combat models: predict and play out a fight between the groups of both players in one region.
 //
-// Three attrition models share one interface (reference section 4, with its bugs fixed):
+// Three attrition models share one interface (docs/algorithms.md, "Combat models", with the
+// original's bugs fixed):
 //  * Sustained DPF  — each side keeps its starting damage rate for the whole fight.
 //  * Decreased DPF  — units die one at a time; rates fall as units die; each attacking group
 //                     focuses the first target it can hurt in the enemy's target order.
@@ -9,7 +10,7 @@
 //
 // Target order — which enemy dies first — is a policy (TargetOrder): by threat (damage per frame
 // the target deals divided by its pool, highest first: what focus-fire scripts such as SparCraft's
-// NOKDPS do), by the original's learned priority tables (reference appendix B), or by destroy
+// NOKDPS do), by the original's learned priority tables (docs/algorithms.md), or by destroy
 // score. Passive buildings always die last.
 //
 // Models are stateless and thread-safe; calls are noexcept and allocate nothing (fixed arrays).

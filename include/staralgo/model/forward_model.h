@@ -2,7 +2,7 @@
 // may take, what issuing them does, and how time advances to the next decision point while
 // fights play out.
 //
-// Rules (reference sections 2-4, with the fixes listed in docs/model.md):
+// Rules (docs/model.md; the original's defects and our fixes in docs/algorithms.md):
 //  * A group is ready when its end frame <= now. Move/Retreat end on arrival (distance / top
 //    speed; ground path, or straight line for flyers); Idle after `idle_frames`; Attack when the
 //    combat model predicts the fight decided (at most `max_attack_frames`); buildings never.

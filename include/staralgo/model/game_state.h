@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <span>
 
+#include "staralgo/core/check.h"
 #include "staralgo/core/fixed_point.h"
 #include "staralgo/core/types.h"
 #include "staralgo/model/order.h"
@@ -58,8 +59,14 @@ class GameState {
 
   int size() const noexcept { return size_; }
   bool full() const noexcept { return size_ >= kMaxGroups; }
-  Group& group(int i) noexcept { return groups_[i]; }
-  const Group& group(int i) const noexcept { return groups_[i]; }
+  Group& group(int i) noexcept {
+    STARALGO_DCHECK(i >= 0 && i < size_);
+    return groups_[i];
+  }
+  const Group& group(int i) const noexcept {
+    STARALGO_DCHECK(i >= 0 && i < size_);
+    return groups_[i];
+  }
   std::span<Group> groups() noexcept { return {groups_.data(), size_}; }
   std::span<const Group> groups() const noexcept { return {groups_.data(), size_}; }
 

@@ -2,8 +2,8 @@
 //
 // Reference: A. Uriarte and S. Ontanon, "Game-Tree Search over High-Level Game States in RTS
 // Games", AIIDE 2014; the informed policies of "Improving MCTS Policies in StarCraft via
-// Probabilistic Models Learned from Replay Data", AIIDE 2016. Behaviour of the original library
-// in docs/algorithm notes (reference section 6).
+// Probabilistic Models Learned from Replay Data", AIIDE 2016. The original library's policies and
+// defects, and what we do instead: docs/algorithms.md, "MCTSCD".
 //
 // One iteration: from the root, select a child by the tree policy until a node with no visits,
 // a terminal node or max_depth; expand one child there (its state = parent state + the joint

@@ -3,12 +3,12 @@
 // original intended, for comparison and tests.
 //
 // Reference: D. Churchill, A. Saffidine and M. Buro, "Fast Heuristic Search for RTS Game Combat
-// Scenarios", AIIDE 2012 (ABCD), as specified in the algorithm reference sections 7.3-7.4.
+// Scenarios", AIIDE 2012 (ABCD); the original's "Negamax" and what we do instead: docs/algorithms.md, "Negamax".
 //
 // The game sequentialises simultaneous decisions (kMax first at the root, then alternating along a
 // path), so the search follows whoever the game says moves; the same player may move twice in a
 // row, so values are kept from kMax's view and each node maximises or minimises explicitly
-// (reference 7.4: "always negate" is wrong with durations). Depth counts decisions. Leaves (depth
+// ("always negate" is wrong with durations). Depth counts decisions. Leaves (depth
 // 0, terminal, horizon) are valued by the game, optionally after a short scripted playout (both
 // sides play their most probable moves), times the time discount.
 //

@@ -3,7 +3,7 @@
 //   NodePool (one per worker)            Node (32 bytes, hot)            NodeData (cold)
 //   +-------------------+                +--------------------------+    +------------------+
 //   | Arena (blocks)    |--chunks of---> | visits  vloss  value_sum |    | move_hash        |
-//   | node chunk table  |  4096 nodes    | first_child next_sibling |    | bytes -> move,   |
+//   | node chunk table  |  2048 nodes    | first_child next_sibling |    | bytes -> move,   |
 //   | data chunk table  |                | n_children player depth  |    |          state   |
 //   +-------------------+                +--------------------------+    +------------------+
 //
@@ -27,6 +27,7 @@
 #include <atomic>
 #include <cstdint>
 
+#include "staralgo/core/check.h"
 #include "staralgo/core/arena.h"
 #include "staralgo/core/types.h"
 
@@ -89,8 +90,15 @@ class NodePool {
   /// Extra bytes (a replacement root state) in this pool's arena.
   unsigned char* bytes(std::size_t n) noexcept { return static_cast<unsigned char*>(arena_.allocate(n, 8)); }
 
-  Node& node(std::uint32_t index) noexcept { return chunks_[index >> kChunkBits][index & (kChunk - 1)]; }
-  NodeData& data(std::uint32_t index) noexcept { return data_[index >> kChunkBits][index & (kChunk - 1)]; }
+  Node& node(std::uint32_t index) noexcept {
+    // Other workers read nodes of this pool (tree mode): check only what needs no shared state.
+    STARALGO_DCHECK((index >> kChunkBits) < static_cast<std::uint32_t>(kMaxChunks) && chunks_[index >> kChunkBits] != nullptr);
+    return chunks_[index >> kChunkBits][index & (kChunk - 1)];
+  }
+  NodeData& data(std::uint32_t index) noexcept {
+    STARALGO_DCHECK((index >> kChunkBits) < static_cast<std::uint32_t>(kMaxChunks) && data_[index >> kChunkBits] != nullptr);
+    return data_[index >> kChunkBits][index & (kChunk - 1)];
+  }
 
   void reset() noexcept {
     arena_.reset();

@@ -74,7 +74,8 @@ bool CombatInput::can_hurt(int s) const noexcept {
 
 namespace {
 
-// Appendix B of the reference: learned "killed earlier" priorities, by attacker composition.
+// The original's learned "killed earlier" priorities, by attacker composition (docs/algorithms.md,
+// "Combat models").
 float learned_priority(int type, int table) noexcept {
   struct P { int type; float v; };
   static constexpr P kAir[] = {{0, 1}, {3, 1}, {8, 1}, {12, 1}, {34, 1}, {37, 1}, {38, 1}, {43, 1}, {44, 1}, {58, 1}, {103, 1}, {124, 1}};

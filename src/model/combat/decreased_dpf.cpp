@@ -3,7 +3,7 @@
 // group's front unit; the next event is the earliest unit death (or a group starting to fire
 // after closing the range gap); after each death the rates are recomputed.
 //
-// Fixes against the original (reference 4.6): the elapsed time per step is the time to the
+// Fixes against the original (docs/algorithms.md, "Combat models"): the elapsed time per step is the time to the
 // *first* death, the frame budget is never overrun, damage on front units is kept (folded into
 // the group's average when the call returns), units that cannot hit the current target pick
 // another instead of idling, and armour/shields/upgrades come from the DamageTable.

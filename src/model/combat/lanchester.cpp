@@ -1,4 +1,4 @@
-// Lanchester's square law (reference 4.7): dx/dt = -a y, dy/dt = -b x, where x, y are the units
+// Lanchester's square law (docs/algorithms.md, "Combat models"): dx/dt = -a y, dy/dt = -b x, where x, y are the units
 // of each side that the other can hurt, a = (mean per-unit rate of Min against Max) / (mean Max
 // unit pool) and b symmetrically. With I = sqrt(ab): Max wins when b x0^2 > a y0^2, in
 // T = atanh(y0 sqrt(a/b) / x0) / I frames, with sqrt(x0^2 - (a/b) y0^2) survivors; at time t,

@@ -1,4 +1,5 @@
-// Sustained DPF: each side keeps its starting damage rate for the whole fight (reference 4.5).
+// Sustained DPF: each side keeps its starting damage rate for the whole fight (docs/algorithms.md,
+// "Combat models").
 //
 // Side s needs T_s frames to destroy everything of the other side it can hurt: ground-only and
 // air-only shooters work on their pool, shooters with both weapons split their time between
