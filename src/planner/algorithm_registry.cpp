@@ -12,6 +12,15 @@
 
 namespace staralgo::planner {
 
+// Each algorithm's file defines its entry.
+const Algorithm& mctscd_algorithm();
+const Algorithm& negamax_algorithm();
+const Algorithm& negamax_classic_algorithm();
+const Algorithm& random_algorithm();
+const Algorithm& hold_algorithm();
+const Algorithm& attack_nearest_algorithm();
+const Algorithm& simulate_retreat_algorithm();
+
 const std::vector<const Algorithm*>& algorithm_registry() {
   static const std::vector<const Algorithm*> registry = {
       &mctscd_algorithm(),     &negamax_algorithm(),        &negamax_classic_algorithm(), &random_algorithm(),

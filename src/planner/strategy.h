@@ -78,15 +78,6 @@ const std::vector<const Algorithm*>& algorithm_registry();
 /// nullptr when the name is unknown.
 const Algorithm* find_registered(std::string_view name) noexcept;
 
-// Each algorithm's file defines its entry.
-const Algorithm& mctscd_algorithm();
-const Algorithm& negamax_algorithm();
-const Algorithm& negamax_classic_algorithm();
-const Algorithm& random_algorithm();
-const Algorithm& hold_algorithm();
-const Algorithm& attack_nearest_algorithm();
-const Algorithm& simulate_retreat_algorithm();
-
 /// The spec's planner keys (threads, seed, combat, retreat, convoy) applied to `config`.
 void apply_planner_keys(const AlgorithmSpec& spec, PlannerConfig& config);
 
