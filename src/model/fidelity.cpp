@@ -46,23 +46,28 @@ std::vector<FidelityPredictor> standard_fidelity_predictors() {
   naive.options.damage.per_hit_rules = false;
   out.push_back(naive);
   FidelityPredictor original;
-  original.name = "original rules (decreased, no armour, learned order, no range)";
+  original.name = "original rules (decreased, no armour, learned order, no range, no volley, tanks siege)";
   original.options.model = CombatModelKind::kDecreased;
   original.options.damage.per_hit_rules = false;
   original.options.combat.target_order = TargetOrder::kLearnedPriority;
   original.options.combat.model_range = false;
+  original.options.combat.first_volley = false;
+  original.options.damage.tanks_fight_sieged = true;  // the original assumed tanks siege
   out.push_back(original);
   for (auto k : {CombatModelKind::kSustained, CombatModelKind::kDecreased, CombatModelKind::kLanchester}) {
     FidelityPredictor p;
     p.name = to_string(k);
     p.options.model = k;
-    p.options.damage.tanks_fight_sieged = false;  // the recorded fights use Tank Mode
     out.push_back(p);
   }
+  // What the first volley is worth: the default model with the original's smooth rate.
+  FidelityPredictor smooth;
+  smooth.name = "decreased without the first volley";
+  smooth.options.combat.first_volley = false;
+  out.push_back(smooth);
   // How much of the remaining disagreement is SparCraft's shield rule, not Brood War's.
   FidelityPredictor sc;
   sc.name = "decreased with SparCraft's shields-as-hp rule";
-  sc.options.damage.tanks_fight_sieged = false;
   sc.options.damage.shields_as_hp = true;
   out.push_back(sc);
   return out;

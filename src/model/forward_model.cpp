@@ -172,6 +172,7 @@ int ForwardModel::build_input(const GameState& s, RegionId r, CombatInput& in) c
     c.shoots = g.order != Order::kMove && g.order != Order::kRetreat;
     c.count = g.count;
     c.hp = static_cast<float>(g.hp) / kHpOne;
+    c.volley = !(g.flags & Group::kFlagFired);
   }
   return in.n[0] + in.n[1];
 }
@@ -184,6 +185,7 @@ void ForwardModel::write_back(GameState& s, const CombatInput& in) const noexcep
       const float cnt = std::max(0.0f, std::round(c.count));
       g.count = static_cast<std::uint16_t>(cnt);
       g.hp = std::max<HitPoints>(1, static_cast<HitPoints>(std::lround(std::max(0.0f, c.hp) * kHpOne)));
+      if (!c.volley) g.flags |= Group::kFlagFired;
     }
 }
 
@@ -371,6 +373,7 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
         const int k = static_cast<int>(std::find(regions, regions + nr, g.region) - regions);
         const bool in_fight = k < nr && fought[k] && exposed(g, now);
         g.engaged = in_fight ? static_cast<std::uint8_t>(std::min(255.0f, std::round((2.0f * g.engaged + dt) / 2.0f))) : 0;
+        if (!in_fight) g.flags &= static_cast<std::uint8_t>(~Group::kFlagFired);
       }
     if (deaths) remove_dead(s);
     s.set_frame(next);

@@ -50,6 +50,8 @@ const ParamSchema<PlannerConfig>& planner_schema() {
     t.flag("retreat", "groups in contact may retreat (0: the original's forced attack)",
            [](PlannerConfig& c) -> auto& { return c.model.allow_retreat; });
     t.flag("convoy", "groups sent together travel at the slowest one's pace", [](PlannerConfig& c) -> auto& { return c.model.convoy; });
+    t.flag("siege", "Siege Tanks in tank mode are assumed to siege when they fight",
+           [](PlannerConfig& c) -> auto& { return c.model.damage.tanks_fight_sieged; });
     return t;
   }();
   return s;

@@ -78,7 +78,7 @@ const std::vector<const Algorithm*>& algorithm_registry();
 /// nullptr when the name is unknown.
 const Algorithm* find_registered(std::string_view name) noexcept;
 
-/// The spec's planner keys (threads, seed, combat, retreat, convoy) applied to `config`.
+/// The spec's planner keys (threads, seed, combat, retreat, convoy, siege) applied to `config`.
 void apply_planner_keys(const AlgorithmSpec& spec, PlannerConfig& config);
 
 }  // namespace staralgo::planner

@@ -3,6 +3,7 @@
 
 #include "staralgo/core/error.h"
 #include "staralgo/model/fight.h"
+#include "staralgo/model/forward_model.h"
 
 namespace staralgo::model {
 namespace {
@@ -106,6 +107,34 @@ TEST(CombatModels, DecreasedKeepsPartialDamage) {
   model->prepare(in);
   for (int i = 0; i < 40; ++i) model->simulate(in, 5);
   EXPECT_LT(in.side[1][0].count * in.side[1][0].hp, 400.0f - 4 * 0.35f * 200 * 0.5f);
+}
+
+// The first volley: a unit in range fires at once, so a one-shot kill happens at frame 0, not one
+// cooldown later (a Siege Mode shell, 70 explosive, takes a 35-hp Zergling at 50 %).
+TEST(FirstVolley, AOneShotKillHappensAtFrameZero) {
+  FightOptions o;
+  const Army tank = parse_army(cat(), "1 Terran_Siege_Tank_Siege_Mode"), ling = parse_army(cat(), "1 Zerg_Zergling");
+  const FightOutcome with = simulate_fight(cat(), tank, ling, o);
+  EXPECT_EQ(with.winner, Player::kMax);
+  EXPECT_EQ(with.frames, 0.0f);
+  o.combat.first_volley = false;  // the original's smooth rate: the kill lands one cooldown (75 f) late
+  const FightOutcome without = simulate_fight(cat(), tank, ling, o);
+  EXPECT_EQ(without.winner, Player::kMax);
+  EXPECT_NEAR(without.frames, 75.0f, 1.0f);
+}
+
+// A unit fights as the type it is named: a Siege Tank in Tank Mode fires its tank cannon in a
+// free-standing fight; the planner's model assumes tanks siege (ModelParams::damage).
+TEST(UnitsFightAsNamed, TankModeFiresTheTankCannonUnlessThePlannerAssumesSiege) {
+  const UnitTypeId tank = cat().by_name("Terran_Siege_Tank_Tank_Mode").id, siege = cat().by_name("Terran_Siege_Tank_Siege_Mode").id;
+  const UnitTypeId marine = cat().by_name("Terran_Marine").id;
+  const DamageTable named(cat(), {});
+  EXPECT_FALSE(DamageOptions{}.tanks_fight_sieged);
+  EXPECT_NE(named.dpf(Player::kMax, tank, marine), named.dpf(Player::kMax, siege, marine));
+  EXPECT_EQ(named.weapon(tank, marine)->max_range_px, cat().type(tank).ground.max_range_px);
+  EXPECT_TRUE(ModelParams{}.damage.tanks_fight_sieged);
+  const DamageTable planning(cat(), {}, ModelParams{}.damage);
+  EXPECT_EQ(planning.dpf(Player::kMax, tank, marine), planning.dpf(Player::kMax, siege, marine));
 }
 
 }  // namespace

@@ -213,6 +213,30 @@ TEST(SteppedFights, HaveTheWinnerOfTheFightAdvancedAtOnce) {
   }
 }
 
+// A group fires its first volley once per fight, however the fight is cut into steps: three
+// Siege Mode tanks one-shot three Zerglings at once, and 24 one-frame steps kill no more than one
+// 24-frame step (re-firing the volley every step would kill three more each frame).
+TEST(SteppedFights, TheFirstVolleyIsFiredOncePerFight) {
+  ModelFixture f;
+  GameState s;
+  s.set_frame(1000);
+  f.add(s, Player::kMax, "Terran_Siege_Tank_Siege_Mode", 3, 5);
+  f.add(s, Player::kMin, "Zerg_Zergling", 40, 5);
+  f.fm->normalize_root(s);
+  for (Group& g : s.groups()) g.order = Order::kIdle, g.end = kFrameNever / 2;
+  GameState once = s, stepped = s;
+  f.fm->advance(once, s.frame() + 24);
+  for (int k = 0; k < 24; ++k) f.fm->advance(stepped, stepped.frame() + 1);
+  const int killed_once = 40 - once.unit_count(Player::kMin), killed_stepped = 40 - stepped.unit_count(Player::kMin);
+  EXPECT_GE(killed_once, 3);  // the volley
+  EXPECT_EQ(killed_stepped, killed_once);
+  // The shooters carry the mark between steps.
+  for (const Group& g : stepped.groups()) {
+    if (g.player != Player::kMax) continue;
+    EXPECT_TRUE(g.flags & Group::kFlagFired);
+  }
+}
+
 TEST(SteppedFights, TenZealotsBeatSixDragoonsInOneFrameSteps) {
   ModelFixture f;
   GameState s;

@@ -38,6 +38,10 @@ struct CombatParams {
   /// Units with a shorter range than their enemies start firing after closing the gap at their
   /// top speed (Decreased DPF only): (enemy range - own range) / speed frames.
   bool model_range = true;
+  /// Each group's first attack lands whole when it starts firing, then damage accrues at its
+  /// rate (Decreased DPF only; false: the original's smooth rate from the start, so every kill
+  /// came one cooldown late).
+  bool first_volley = true;
   /// Extra units hit by one splash attack per additional unit in the target group, times 0..1.
   /// 0 turns splash off (SparCraft's rules); Brood War's clumped armies sit near 0.25.
   float splash_weight = 0.0f;
@@ -57,6 +61,9 @@ struct Combatant {
   float hp = 0;              ///< average pool per unit, points
   float front_damage = 0;    ///< damage already on the front unit (Decreased)
   float delay = 0;           ///< frames before it starts firing (range/approach)
+  /// Its first attack of the fight is still to come: a unit in range fires at once, then every
+  /// cooldown (Decreased DPF fires it as one volley when the group starts firing).
+  bool volley = true;
 };
 
 /// Both sides of one fight. Side index = index_of(Player).

@@ -21,8 +21,10 @@
 namespace staralgo::model {
 
 struct DamageOptions {
-  /// Siege Tanks in Tank Mode fight with the Siege Mode cannon (the original's assumption).
-  bool tanks_fight_sieged = true;
+  /// Siege Tanks in Tank Mode fight with the Siege Mode cannon. Off: a unit fights as the type
+  /// it is named (`staralgo combat`, fidelity). "Tanks will siege" is a planning assumption,
+  /// on in the planner's model (ModelParams::damage; spec key `siege`).
+  bool tanks_fight_sieged = false;
   /// Use Brood War's per-hit damage and overkill granularity (false: naive damage x hits /
   /// cooldown with size ratio, no armour — the original StarAlgo's table, for comparisons).
   bool per_hit_rules = true;

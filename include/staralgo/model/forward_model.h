@@ -53,7 +53,9 @@ struct ModelParams {
   bool convoy = true;
   CombatModelKind combat = CombatModelKind::kDecreased;
   CombatParams combat_params;
-  DamageOptions damage;
+  /// The planner assumes its tanks (and the enemy's) siege when they fight: on here, off in a
+  /// free-standing fight (FightOptions), where a unit fights as named.
+  DamageOptions damage{.tanks_fight_sieged = true};
   /// Throws InvalidArgument naming the bad field.
   void validate() const;
 };

@@ -39,6 +39,9 @@ struct Group {
 
   static constexpr std::uint8_t kFlagBuilding = 1;
   static constexpr std::uint8_t kFlagFlyer = 2;
+  /// In a fight, the group has fired its first volley (a fight advanced in steps must not fire
+  /// it again); cleared when the group leaves the fight.
+  static constexpr std::uint8_t kFlagFired = 4;
   bool is_building() const noexcept { return flags & kFlagBuilding; }
   bool is_flyer() const noexcept { return flags & kFlagFlyer; }
   friend bool operator==(const Group&, const Group&) = default;

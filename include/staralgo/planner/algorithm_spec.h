@@ -6,7 +6,7 @@
 // algorithms` prints the catalogue from the same schema.
 //
 // Keys every algorithm takes (planner keys, applied to the PlannerConfig around the spec):
-// threads, seed, combat, retreat, convoy. They override the config's own fields.
+// threads, seed, combat, retreat, convoy, siege. They override the config's own fields.
 #pragma once
 
 #include <string>
@@ -69,7 +69,7 @@ AlgorithmSpec parse_algorithm_spec(std::string_view text);
 const std::vector<AlgorithmInfo>& algorithm_catalog();
 /// nullptr when the name is unknown.
 const AlgorithmInfo* find_algorithm(std::string_view name) noexcept;
-/// The keys every algorithm takes (threads, seed, combat, retreat, convoy).
+/// The keys every algorithm takes (threads, seed, combat, retreat, convoy, siege).
 const std::vector<ParamInfo>& planner_params();
 /// The catalogue as text: each algorithm with its description and keys (type, default, help).
 std::string algorithms_help();

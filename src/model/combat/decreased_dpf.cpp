@@ -37,6 +37,8 @@ class DecreasedDpf final : public CombatModel {
     float time = 0;
     bool finished = false;
     float rate[2][kMaxGroups];
+    float volley[2][kMaxGroups] = {};
+    bool any_volley = false;
     // Guard against pathological loops: every step kills a unit or activates a group.
     for (int step = 0; step < 100000; ++step) {
       if (in.alive(0) <= 0 || in.alive(1) <= 0) {
@@ -50,7 +52,7 @@ class DecreasedDpf final : public CombatModel {
       for (int s = 0; s < 2; ++s) {
         const int o = 1 - s;
         for (int i = 0; i < in.n[s]; ++i) {
-          const Combatant& a = in.side[s][i];
+          Combatant& a = in.side[s][i];
           if (a.count <= 0 || !a.shoots) continue;
           int target = -1;
           float d = 0;
@@ -71,8 +73,34 @@ class DecreasedDpf final : public CombatModel {
             continue;
           }
           anyone_can_fire = true;
-          rate[o][target] += a.count * d * splash_multiplier(in, a, in.side[o][target]);
+          const float mult = splash_multiplier(in, a, in.side[o][target]);
+          if (a.volley && params_.first_volley) {
+            // The first attack lands now, whole: a unit in range fires at once.
+            const Weapon* w = in.table->weapon(a.type, in.side[o][target].type);
+            volley[o][target] += a.count * d * mult * static_cast<float>(w ? std::max(1, w->cooldown_frames) : 1);
+            a.volley = false;
+            any_volley = true;
+          }
+          rate[o][target] += a.count * d * mult;
         }
+      }
+      if (any_volley) {
+        // Volleys are instantaneous: apply them and recompute the rates (targets may have
+        // died) before time moves on.
+        for (int s = 0; s < 2; ++s)
+          for (int j = 0; j < in.n[s]; ++j) {
+            if (volley[s][j] <= 0) continue;
+            Combatant& t = in.side[s][j];
+            t.front_damage += volley[s][j];
+            while (t.count > 0 && t.front_damage >= t.hp * (1.0f - 1e-5f)) {
+              t.count -= 1;
+              t.front_damage = std::max(0.0f, t.front_damage - t.hp);
+            }
+            if (t.count <= 0) t.front_damage = 0;  // overkill on the last unit is lost
+            volley[s][j] = 0;
+          }
+        any_volley = false;
+        continue;
       }
       if (!anyone_can_fire) {
         finished = true;  // nobody can hurt anybody any more
