@@ -21,9 +21,11 @@ std::string read(const std::string& p) {
 TEST(Fidelity, BroodWarRulesBeatTheNaiveRule) {
   const auto reports = evaluate_fidelity(UnitCatalog::standard(), read(test::data_path("combats/sparcraft_dev.jsonl")),
                                          standard_fidelity_predictors());
-  ASSERT_EQ(reports.size(), 6u);
+  ASSERT_EQ(reports.size(), 7u);
   const auto& naive = reports[0];
   const auto& decreased = reports[3];
+  const auto& smooth = reports[5];  // the same model without the first volley
+  ASSERT_EQ(decreased.predictor, "decreased");
   for (const auto& r : reports) {
     std::printf("%-66s %5.1f%%  boundary %5.1f%%\n", r.predictor.c_str(), 100 * r.all.rate(),
                 100 * r.by_category.at("boundary").rate());
@@ -33,6 +35,9 @@ TEST(Fidelity, BroodWarRulesBeatTheNaiveRule) {
   EXPECT_GT(decreased.all.rate(), 0.86);
   EXPECT_GT(decreased.all.rate(), naive.all.rate() + 0.08);
   EXPECT_GT(decreased.by_category.at("boundary").rate(), naive.by_category.at("boundary").rate());
+  // The first volley is worth something on the close fights (measured 61.0 -> 67.6 %).
+  EXPECT_GT(decreased.by_category.at("boundary").rate(), smooth.by_category.at("boundary").rate() + 0.03);
+  EXPECT_GE(decreased.all.rate(), smooth.all.rate());
 }
 
 TEST(Fidelity, MalformedLinesNameTheLine) {
