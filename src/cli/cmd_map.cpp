@@ -14,6 +14,7 @@ namespace {
 struct MapOptions {
   std::string file, out, svg;
   bool json = false;
+  mapping::AnalyzerParams params;
 };
 
 void write_file(const std::string& path, const std::string& text) {
@@ -24,7 +25,7 @@ void write_file(const std::string& path, const std::string& text) {
 
 int run_analyze(const MapOptions& o) {
   const mapping::WalkGrid grid = mapping::load_map(o.file);
-  const mapping::MapAnalysis a = mapping::analyze(grid);
+  const mapping::MapAnalysis a = mapping::analyze(grid, o.params);
   const model::RegionGraph& g = a.graph;
   if (!o.out.empty()) g.save(o.out);
   if (!o.svg.empty()) write_file(o.svg, mapping::render_svg(grid, a));
@@ -64,6 +65,20 @@ Command register_map(CLI::App& app) {
   an->add_option("--out", o->out, "Write the region graph JSON here");
   an->add_option("--svg", o->svg, "Write an SVG picture here");
   an->add_flag("--json", o->json, "Print JSON");
+  // The decomposition's parameters (mapping/map_analyzer.h), for research; defaults are the
+  // ones every bundled map and scenario is analysed with.
+  an->add_option("--min-region-cells", o->params.min_region_cells, "Smaller areas merge into a neighbour (walk cells)")
+      ->capture_default_str()->check(CLI::Range(1, 1 << 20));
+  an->add_option("--min-peak-altitude", o->params.min_peak_altitude, "Floods with a lower peak always merge (chamfer units, 10 per cell)")
+      ->capture_default_str()->check(CLI::Range(0, 60000));
+  an->add_option("--merge-ratio", o->params.merge_altitude_ratio, "Floods meeting at >= ratio x the lower peak merge")
+      ->capture_default_str()->check(CLI::Range(0.01, 1.0));
+  an->add_option("--max-choke-px", o->params.max_choke_width_px, "Regions joined by a wider passage merge (0: never)")
+      ->capture_default_str()->check(CLI::Range(0.0, 100000.0));
+  an->add_option("--choke-merge-cells", o->params.choke_merge_cells, "Border runs of one region pair this close are one passage")
+      ->capture_default_str()->check(CLI::Range(0, 64));
+  an->add_option("--min-choke-px", o->params.min_choke_width_px, "Narrower runs are no passage beside a wider one")
+      ->capture_default_str()->check(CLI::Range(0.0, 1000.0));
   return {sub, [o] { return run_analyze(*o); }};
 }
 

@@ -19,6 +19,9 @@ void AnalyzerParams::validate() const {
   if (max_speck_cells < 0) throw InvalidArgument("AnalyzerParams.max_speck_cells must be >= 0");
   if (!(merge_altitude_ratio > 0.0f && merge_altitude_ratio <= 1.0f))
     throw InvalidArgument("AnalyzerParams.merge_altitude_ratio must be in (0, 1]");
+  if (!(max_choke_width_px >= 0.0f)) throw InvalidArgument("AnalyzerParams.max_choke_width_px must be >= 0 (0: off)");
+  if (choke_merge_cells < 0 || choke_merge_cells > 64) throw InvalidArgument("AnalyzerParams.choke_merge_cells must be in 0..64");
+  if (!(min_choke_width_px >= 0.0f)) throw InvalidArgument("AnalyzerParams.min_choke_width_px must be >= 0");
 }
 
 namespace {
@@ -202,6 +205,44 @@ int run_centre(const BorderRun& run, const std::vector<std::uint16_t>& alt) {
   for (int c : run.cells)
     if (alt[c] > alt[centre] || (alt[c] == alt[centre] && c < centre)) centre = c;
   return centre;
+}
+
+// One passage per real opening: runs of border cells between the same two regions that lie
+// within `merge_cells` of each other are one passage (finer regions leave thin slivers beside
+// the main run), and a run narrower than `min_width_px` is dropped when the same two regions
+// have a wider passage (a diagonal touch, not a way through).
+std::vector<BorderRun> passages(std::vector<BorderRun> runs, const std::vector<std::uint16_t>& alt, int w, int merge_cells,
+                                float min_width_px) {
+  auto width_of = [&](const BorderRun& r) { return 2.0f * alt[run_centre(r, alt)] / 10.0f * kWalkCellPx; };
+  auto close = [&](const BorderRun& x, const BorderRun& y) {
+    for (int c : x.cells)
+      for (int d : y.cells)
+        if (std::abs(c % w - d % w) <= merge_cells && std::abs(c / w - d / w) <= merge_cells) return true;
+    return false;
+  };
+  std::vector<BorderRun> out;
+  for (std::size_t i = 0; i < runs.size();) {
+    std::size_t j = i;
+    while (j < runs.size() && runs[j].a == runs[i].a && runs[j].b == runs[i].b) ++j;  // one pair (runs come grouped)
+    std::vector<BorderRun> pair(std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>(i)),
+                                std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>(j)));
+    for (bool merged = true; merged;) {
+      merged = false;
+      for (std::size_t x = 0; x < pair.size() && !merged; ++x)
+        for (std::size_t y = x + 1; y < pair.size() && !merged; ++y)
+          if (close(pair[x], pair[y])) {
+            pair[x].cells.insert(pair[x].cells.end(), pair[y].cells.begin(), pair[y].cells.end());
+            pair.erase(pair.begin() + static_cast<std::ptrdiff_t>(y));
+            merged = true;
+          }
+    }
+    float widest = 0;
+    for (const BorderRun& r : pair) widest = std::max(widest, width_of(r));
+    for (BorderRun& r : pair)
+      if (width_of(r) >= min_width_px || width_of(r) >= widest) out.push_back(std::move(r));
+    i = j;
+  }
+  return out;
 }
 
 }  // namespace
@@ -429,11 +470,12 @@ void merge_small_areas(Labels& L, const AnalyzerParams& params) {
 
 // 4b. Two areas joined by a passage wider than `max_choke_width_px` are one open space.
 void merge_open_passages(Labels& L, const AnalyzerParams& params, const std::vector<std::uint16_t>& alt) {
+  if (params.max_choke_width_px <= 0) return;  // off (the default)
   for (int pass = 0; pass < 64; ++pass) {
     std::map<int, int> into;
     for (const BorderRun& run : border_runs(L.label, L.w, L.h)) {
       const float width_px = 2.0f * alt[run_centre(run, alt)] / 10.0f * kWalkCellPx;
-      if (width_px >= params.max_choke_width_px && !into.count(run.a) && !into.count(run.b) && !(L.has_base(run.a) && L.has_base(run.b)))
+      if (params.max_choke_width_px > 0 && width_px >= params.max_choke_width_px && !into.count(run.a) && !into.count(run.b) && !(L.has_base(run.a) && L.has_base(run.b)))
         into[run.b] = run.a;
     }
     if (into.empty()) break;
@@ -475,9 +517,10 @@ std::vector<std::pair<std::pair<int, int>, int>> number_regions(const Labels& L,
 
 // 6. Chokepoints: each connected run of border cells between two regions; its width is twice
 // the largest altitude on it, its ends the two border cells farthest apart.
-void add_chokepoints(const MapAnalysis& out, const std::vector<std::uint16_t>& alt, model::RegionGraph::Builder& b) {
+void add_chokepoints(const MapAnalysis& out, const std::vector<std::uint16_t>& alt, const AnalyzerParams& params,
+                     model::RegionGraph::Builder& b) {
   const int w = out.width, h = out.height;
-  for (const BorderRun& run : border_runs(out.cell_region, w, h)) {
+  for (const BorderRun& run : passages(border_runs(out.cell_region, w, h), alt, w, params.choke_merge_cells, params.min_choke_width_px)) {
     const int centre = run_centre(run, alt);
     auto far_from = [&](int from) {
       int best = from;
@@ -533,7 +576,7 @@ MapAnalysis analyze(const WalkGrid& grid, const AnalyzerParams& params) {
     b.add_region({(cx + 0.5f) * kWalkCellPx, (cy + 0.5f) * kWalkCellPx}, static_cast<float>(cells[i]) * kWalkCellPx * kWalkCellPx,
                  bases[i]);
   }
-  add_chokepoints(out, alt, b);                                                     // 6
+  add_chokepoints(out, alt, params, b);                                                     // 6
   out.graph = std::move(b).build();
   out.altitude = std::move(alt);
   out.elapsed_ms = clock.elapsed_ms();

@@ -203,5 +203,59 @@ TEST(MapAnalyzer, LoadGraphFromMapOrJson) {
   EXPECT_THROW(load_graph("/nonexistent.map"), ParseError);
 }
 
+// Every chokepoint of a bundled map joins two regions through a real passage: its centre is a
+// walkable cell of one of its two regions with a cell of the other next to it, it is at least
+// min_choke_width_px wide unless it is its pair's only passage, and one passage gives one
+// chokepoint (no two of the same pair within choke_merge_cells).
+TEST(MapAnalyzer, EveryChokepointIsARealPassage) {
+  const AnalyzerParams params;
+  for (const char* name : {"FightingSpirit", "Jade", "Python", "ElectricCircuit"}) {
+    const WalkGrid grid = load_map(test::data_path(std::string("maps/sscait/") + name + ".map"));
+    const MapAnalysis a = analyze(grid, params);
+    const auto& chokes = a.graph.chokepoints();
+    ASSERT_FALSE(chokes.empty()) << name;
+    auto region_at_cell = [&](int x, int y) { return (x < 0 || y < 0 || x >= a.width || y >= a.height) ? -1 : a.cell_region[y * a.width + x]; };
+    for (const auto& c : chokes) {
+      EXPECT_NE(c.a, c.b) << name << " choke " << c.id;
+      const int cx = static_cast<int>(c.center.x) / 8, cy = static_cast<int>(c.center.y) / 8;
+      const int here = region_at_cell(cx, cy);
+      EXPECT_TRUE(here == c.a || here == c.b) << name << " choke " << c.id << " centre in region " << here;
+      const int other = here == c.a ? c.b : c.a;
+      bool touches = false;
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) touches |= region_at_cell(cx + dx, cy + dy) == other;
+      EXPECT_TRUE(touches) << name << " choke " << c.id << " does not touch region " << other;
+      int same_pair = 0;
+      for (const auto& d : chokes) same_pair += (std::min(d.a, d.b) == std::min(c.a, c.b) && std::max(d.a, d.b) == std::max(c.a, c.b));
+      if (same_pair > 1) {
+        EXPECT_GE(c.width_px, params.min_choke_width_px) << name << " choke " << c.id << " is a sliver";
+      }
+      for (const auto& d : chokes) {
+        if (d.id == c.id || std::min(d.a, d.b) != std::min(c.a, c.b) || std::max(d.a, d.b) != std::max(c.a, c.b)) continue;
+        const float gap = std::hypot(d.center.x - c.center.x, d.center.y - c.center.y);
+        EXPECT_GT(gap, params.choke_merge_cells * 8.0f) << name << " chokes " << c.id << " and " << d.id << " are one passage";
+      }
+    }
+  }
+}
+
+// Thin slivers beside a passage do not make extra chokepoints: two rooms joined by a corridor,
+// with a one-cell crack through the wall beside it (too narrow for any unit), have exactly one.
+TEST(MapAnalyzer, OnePassageOneChokepoint) {
+  Canvas c(120, 60);
+  c.carve(2, 2, 50, 58).carve(70, 2, 118, 58).carve(50, 26, 70, 34);  // two rooms, one corridor
+  c.carve(50, 18, 70, 19);                                             // a one-cell crack beside it
+  const MapAnalysis a = analyze(c.grid(), AnalyzerParams{});
+  int between = 0;
+  for (const auto& ch : a.graph.chokepoints()) between += ch.a != ch.b;
+  EXPECT_EQ(a.graph.size(), 2);
+  EXPECT_EQ(between, 1);
+  // The nick is a sliver: counted as its own run it would be a second chokepoint.
+  AnalyzerParams raw;
+  raw.choke_merge_cells = 0;
+  raw.min_choke_width_px = 0;
+  EXPECT_GT(analyze(c.grid(), raw).graph.chokepoints().size(), 1u);
+}
+
 }  // namespace
 }  // namespace staralgo::mapping

@@ -9,11 +9,13 @@
 //    narrow (altitude < `merge_altitude_ratio` x the lower peak), or (with heights) they lie on
 //    different ground levels; otherwise the meeting cell is a frontier.
 // 4. Areas still smaller than `min_region_cells` merge into the neighbour they share the longest
-//    border with; areas joined by a passage wider than `max_choke_width_px` merge (no chokepoint
-//    in open ground). Regions are numbered by centre (x, then y), as the original numbered BWTA's.
-// 5. Chokepoints: each connected run of border cells between two regions; its width is twice the
-//    largest altitude on it, its ends the two border cells farthest apart.
-// 6. Bases: mineral/geyser clusters and start locations, placed in the region they stand in.
+//    border with; with `max_choke_width_px` set, areas joined by a wider passage merge (off by
+//    default). Regions are numbered by centre (x, then y), as the original numbered BWTA's.
+// 5. Bases: mineral/geyser clusters and start locations, placed in the region they stand in.
+// 6. Chokepoints: one per passage — the connected runs of border cells between two regions,
+//    runs of the same two regions within `choke_merge_cells` joined, runs narrower than
+//    `min_choke_width_px` dropped beside a wider one; its width is twice the largest altitude on
+//    it, its ends the two border cells farthest apart.
 // Deterministic (integer arithmetic, fixed orders): the same grid gives byte-identical JSON.
 #pragma once
 
@@ -27,13 +29,21 @@
 namespace staralgo::mapping {
 
 struct AnalyzerParams {
-  int min_region_cells = 600;        ///< smaller areas merge into a neighbour (walk cells; 600 = 37 build tiles)
+  int min_region_cells = 256;        ///< smaller areas merge into a neighbour (walk cells = minitiles; 256 = 16 build tiles)
   int min_island_cells = 256;        ///< walkable components below this are ignored
   int max_speck_cells = 64;          ///< blocked components below this count as walkable
   int min_peak_altitude = 40;        ///< chamfer units (10 = one cell = 8 px): lower peaks always merge
-  float merge_altitude_ratio = 0.75f;///< floods meeting at >= ratio x the lower peak merge
-  float max_choke_width_px = 384.0f; ///< regions joined by a wider passage merge (open ground)
+  float merge_altitude_ratio = 0.9f; ///< floods meeting at >= ratio x the lower peak merge (BWEM's rule of thumb)
+  /// Regions joined by a passage at least this wide merge (open ground); 0: never (the default,
+  /// as BWEM: open ground is cut where its floods meet, like any other area).
+  float max_choke_width_px = 0.0f;
   bool split_on_height = true;       ///< floods on different ground levels do not merge
+  /// Border runs between the same two regions closer than this (walk cells) are one passage:
+  /// finer regions leave thin slivers beside the main run.
+  int choke_merge_cells = 24;
+  /// A border run narrower than this is no passage when the same two regions have a wider one
+  /// (a diagonal touch of two regions, not a way through).
+  float min_choke_width_px = 40.0f;
   /// Throws InvalidArgument naming the bad field.
   void validate() const;
 };
