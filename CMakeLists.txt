@@ -4,16 +4,26 @@ project(staralgo VERSION 0.1.0 LANGUAGES CXX)
 # ---- options ---------------------------------------------------------------------------------
 option(STARALGO_WITH_TBB "Use oneTBB for the parallel search backend" ON)
 option(STARALGO_WITH_MIMALLOC "Take arena blocks from mimalloc heaps" ON)
-option(STARALGO_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(STARALGO_BUILD_BENCH "Build the Google Benchmark suite" ON)
-option(STARALGO_BUILD_CLI "Build the staralgo command-line tool" ON)
+# Tests, benches and the CLI are for staralgo's own development: on by default only when staralgo
+# is the top-level project, so a bot that adds it with add_subdirectory() gets the libraries and
+# needs neither GoogleTest, Google Benchmark nor CLI11 (and our tests stay out of its ctest).
+option(STARALGO_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(STARALGO_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
+option(STARALGO_BUILD_CLI "Build the staralgo command-line tool" ${PROJECT_IS_TOP_LEVEL})
+# Position-independent code, so the static libraries can go into a shared object (an OpenBW bot,
+# a Python module, a JNA library).
+option(STARALGO_PIC "Build position-independent code" ON)
+option(STARALGO_INSTALL "Generate install rules (headers, libraries, CMake package, pkg-config, data)" ${PROJECT_IS_TOP_LEVEL})
 set(STARALGO_PGO "" CACHE STRING "PGO mode: '' (off), 'generate' or 'use'")
 set(STARALGO_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-data" CACHE PATH "Where PGO profiles are written/read")
 
+# C++20 is also declared on every target (target_compile_features), so a parent project built as
+# C++17 still compiles staralgo — and its own code that includes our headers — as C++20.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ${STARALGO_PIC})
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
@@ -41,6 +51,10 @@ add_custom_target(staralgo_check_layers ALL
   VERBATIM)
 
 add_subdirectory(src)
+
+if(STARALGO_INSTALL)
+  include(StaralgoInstall)
+endif()
 
 if(STARALGO_BUILD_TESTS)
   enable_testing()

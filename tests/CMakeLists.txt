@@ -32,6 +32,16 @@ if(TARGET staralgo)
   set(SA $<TARGET_FILE:staralgo>)
   set(SC ${PROJECT_SOURCE_DIR}/data/scenarios)
   add_test(NAME cli.bench_signature COMMAND ${SA} bench --data ${PROJECT_SOURCE_DIR}/data --expect ${PROJECT_SOURCE_DIR}/data/bench_signature.json)
+  # From another directory, without --data, bench finds the data itself.
+  add_test(NAME cli.bench_from_elsewhere COMMAND ${SA} bench --expect ${PROJECT_SOURCE_DIR}/data/bench_signature.json WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME cli.version COMMAND ${SA} --version)
+  # Usage errors exit 2 like bad input (docs/formats.md, exit codes).
+  foreach(case "frobnicate" "plan;--budget-ms;abc" "match;--games;0;--scenario;x.json")
+    string(MAKE_C_IDENTIFIER "${case}" id)
+    add_test(NAME cli.usage_exit_2_${id} COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:staralgo>;${case}" -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_code.cmake)
+    set_tests_properties(cli.usage_exit_2_${id} PROPERTIES LABELS "unit;cli")
+  endforeach()
+  set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^staralgo ${PROJECT_VERSION}")
   add_test(NAME cli.plan_json COMMAND ${SA} plan --scenario ${SC}/fightingspirit-mid.json --budget-ms 0 --iterations 200 --json)
   set_tests_properties(cli.plan_json PROPERTIES PASS_REGULAR_EXPRESSION "\"algorithm\":\"mctscd\",.*\"plan\":\\[\\{\"squad\":1,.*\"stats\":\\{\"iterations\":200")
   add_test(NAME cli.plan_negamax COMMAND ${SA} plan --scenario ${SC}/destination-small.json --algo negamax --budget-ms 5 --json)
@@ -48,7 +58,7 @@ if(TARGET staralgo)
   add_test(NAME cli.unknown_key_fails COMMAND ${SA} plan --scenario ${SC}/destination-small.json --algo negamax:policy=ucb1)
   set_tests_properties(cli.unknown_key_fails PROPERTIES PASS_REGULAR_EXPRESSION "negamax has no key 'policy' \\(its keys: depth")
   set_tests_properties(cli.bench_signature cli.plan_json cli.plan_negamax cli.match_json cli.bad_scenario_fails
-                       cli.unknown_algorithm_fails cli.algorithms_lists_keys cli.unknown_key_fails PROPERTIES LABELS "unit;cli" TIMEOUT 300)
+                       cli.unknown_algorithm_fails cli.algorithms_lists_keys cli.unknown_key_fails cli.bench_from_elsewhere cli.version PROPERTIES LABELS "unit;cli" TIMEOUT 300)
 endif()
 
 # The layer check catches what it promises: a lower layer including a higher one however the
@@ -57,3 +67,16 @@ add_test(NAME layers.check_catches_violations
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_layers -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
 set_tests_properties(layers.check_catches_violations PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "spaced.h: layer 'model' includes layer 'planner'.*relative.cpp: includes through '../'")
+
+# Consumer projects: a bot taking staralgo in by add_subdirectory, by find_package after an
+# install into a private prefix, and by pkg-config — each builds and calls the Planner on a
+# bundled map. Label "package" (the subdirectory one rebuilds the libraries: a few minutes).
+if(STARALGO_INSTALL)
+  foreach(kind subdirectory find_package pkgconfig)
+    add_test(NAME package.${kind}
+             COMMAND ${CMAKE_COMMAND} -DKIND=${kind} -DSOURCE=${PROJECT_SOURCE_DIR} -DBINARY=${PROJECT_BINARY_DIR}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumers/${kind} -DMAP=${PROJECT_SOURCE_DIR}/data/maps/sscait/FightingSpirit.map
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumers/run_consumer.cmake)
+    set_tests_properties(package.${kind} PROPERTIES LABELS package TIMEOUT 900 PASS_REGULAR_EXPRESSION "squad 1: ")
+  endforeach()
+endif()

@@ -24,7 +24,7 @@ namespace staralgo::cli {
 namespace {
 
 struct BenchOptions {
-  std::string data = "data", expect, write;
+  std::string data, expect, write;  // data empty: find_data()
   bool json = false;
 };
 
@@ -42,7 +42,22 @@ struct Fnv {
   }
 };
 
+// The data folder when --data is not given: ./data when it holds scenarios/, else the installed
+// data (share/staralgo), else the source tree this binary was built from — so `staralgo bench`
+// works from any directory.
+std::string find_data() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const char* dir : {"data", STARALGO_INSTALLED_DATA_DIR, STARALGO_SOURCE_DATA_DIR})
+    if (fs::is_directory(fs::path(dir) / "scenarios", ec)) return dir;
+  throw InvalidArgument(fmt::format("no data folder: none of ./data, {}, {} holds scenarios/ (give --data DIR)", STARALGO_INSTALLED_DATA_DIR,
+                                    STARALGO_SOURCE_DATA_DIR));
+}
+
 nlohmann::ordered_json signature(const std::string& data) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(data + "/scenarios", ec))
+    throw InvalidArgument(fmt::format("--data {}: no scenarios/ folder there", data));
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(data + "/scenarios"))
     if (e.path().extension() == ".json") files.push_back(e.path().string());
@@ -91,7 +106,7 @@ nlohmann::ordered_json signature(const std::string& data) {
 }
 
 int run_bench(const BenchOptions& o) {
-  const nlohmann::ordered_json j = signature(o.data);
+  const nlohmann::ordered_json j = signature(o.data.empty() ? find_data() : o.data);
   if (!o.write.empty()) {
     nlohmann::ordered_json keep = j;
     keep.erase("elapsed_ms");
@@ -109,9 +124,9 @@ int run_bench(const BenchOptions& o) {
     if (!f) throw Error(fmt::format("{}: cannot read the expected signature", o.expect));
     std::stringstream ss;
     ss << f.rdbuf();
-    nlohmann::json want;
+    nlohmann::ordered_json want;  // the same type as j: comparing json with ordered_json is ambiguous
     try {
-      want = nlohmann::json::parse(ss.str());
+      want = nlohmann::ordered_json::parse(ss.str());
     } catch (const nlohmann::json::parse_error& e) {
       throw ParseError(fmt::format("{}: malformed JSON: {}", o.expect, e.what()));
     }
@@ -131,7 +146,7 @@ int run_bench(const BenchOptions& o) {
 Command register_bench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   auto* sub = app.add_subcommand("bench", "Behaviour signature: fixed problems under iteration caps (see docs/benchmarks.md)");
-  sub->add_option("--data", o->data, "The data folder holding scenarios/ (default: ./data)");
+  sub->add_option("--data", o->data, "The data folder holding scenarios/ (default: ./data, else the installed or source data)");
   sub->add_option("--expect", o->expect, "Compare with this signature file; exit 1 when behaviour changed");
   sub->add_option("--write", o->write, "Write the signature file");
   sub->add_flag("--json", o->json, "Print JSON");

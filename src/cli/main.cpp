@@ -3,13 +3,16 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "commands.h"
 #include "staralgo/core/error.h"
+#include "staralgo/core/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"staralgo: squad movement planning for StarCraft: Brood War (MCTSCD and Negamax)"};
+  app.set_version_flag("--version", std::string("staralgo ") + staralgo::version());
   app.require_subcommand(1);
   const std::vector<staralgo::cli::Command> commands = {
       staralgo::cli::register_units(app),
@@ -21,10 +24,27 @@ int main(int argc, char** argv) {
       staralgo::cli::register_bench(app),
       staralgo::cli::register_algorithms(app),
   };
+  // An unknown first word is a mistyped command: say so (CLI11 would say "A subcommand is
+  // required").
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string first = argv[1];
+    std::string known;
+    bool found = false;
+    for (const auto& c : commands) {
+      found |= c.sub->check_name(first);
+      known += (known.empty() ? "" : ", ") + c.sub->get_name();
+    }
+    if (!found) {
+      std::fprintf(stderr, "staralgo: unknown command '%s' (commands: %s; --help for more)\n", first.c_str(), known.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error exits 2, as a bad input does (CLI11's own
+    // codes, 105-109, are not part of our interface).
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     for (const auto& c : commands)

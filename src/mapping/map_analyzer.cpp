@@ -163,7 +163,9 @@ std::vector<BorderRun> border_runs(const std::vector<Label>& label, int w, int h
       }
     }
   std::vector<BorderRun> runs;
-  for (auto& [pair, list] : border_cells) {
+  for (auto& entry : border_cells) {  // no structured binding: clang 14 cannot capture one in a lambda
+    const std::pair<int, int>& pair = entry.first;
+    std::vector<int>& list = entry.second;
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
     std::vector<int> cluster(list.size(), -1);

@@ -108,8 +108,8 @@ class Game {
     if (!t.is_plannable) return;
     Group g = wm_.make_group(player_of(side), t.id, u.count, u.region, w_.frame());
     if (u.hit_points || u.shields)
-      g.hp = std::max<HitPoints>(1, hp_from_points(u.hit_points.value_or(static_cast<float>(t.hit_points)) +
-                                                   u.shields.value_or(static_cast<float>(t.shields))));
+      g.hp = std::max<HitPoints>(1, hp_from_points(static_cast<double>(u.hit_points.value_or(static_cast<float>(t.hit_points)) +
+                                                                       u.shields.value_or(static_cast<float>(t.shields)))));
     if (!w_.add(g)) throw CapacityError(fmt::format("match: scenario '{}' needs more than {} groups", sc_.name, model::kMaxGroups));
   }
 

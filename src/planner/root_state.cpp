@@ -159,12 +159,12 @@ class Builder {
       throw InvalidArgument(fmt::format("{}: {} is not a building (put mobile units in a squad)", where, t->name));
     double hp = t->hit_points, sh = t->shields;
     if (o.hit_points) {
-      hp = *o.hit_points;
+      hp = static_cast<double>(*o.hit_points);
       if (!std::isfinite(hp) || hp <= 0 || hp > t->hit_points + 0.5)
         throw InvalidArgument(fmt::format("{}: hit points {} of {} are outside (0, {}]", where, hp, t->name, t->hit_points));
     }
     if (o.shields) {
-      sh = *o.shields;
+      sh = static_cast<double>(*o.shields);
       if (!std::isfinite(sh) || sh < 0 || sh > t->shields + 0.5)
         throw InvalidArgument(fmt::format("{}: shields {} of {} are outside [0, {}]", where, sh, t->name, t->shields));
     }

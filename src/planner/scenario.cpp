@@ -38,9 +38,11 @@ class Reader {
   }
   void only(const json& j, const std::string& path, std::initializer_list<const char*> keys) const {
     if (!j.is_object()) fail(path, "must be an object");
-    for (const auto& [k, v] : j.items())
+    for (const auto& item : j.items()) {  // no structured binding: clang 14 cannot capture one in a lambda
+      const std::string& k = item.key();
       if (std::none_of(keys.begin(), keys.end(), [&](const char* key) { return k == key; }))
         fail(path, fmt::format("unknown field '{}'", k));
+    }
   }
   long long integer(const json& j, const std::string& path, long long lo, long long hi) const {
     if (!j.is_number_integer()) fail(path, "must be an integer");

@@ -141,7 +141,7 @@ struct Negamax<G>::Impl {
         tt_move = e->move == 0xFF ? -1 : e->move;
         // Cutoffs only from the same remaining depth: the value stays the fixed-depth value.
         if (e->depth == depth && level > 0) {
-          const double v = e->value;
+          const double v = static_cast<double>(e->value);  // the table stores floats
           if (e->bound == 0 || (e->bound == 1 && v >= beta) || (e->bound == 2 && v <= alpha)) {
             ++tt_hits;
             if (e->bound == 0 || p.alpha_beta) return v;

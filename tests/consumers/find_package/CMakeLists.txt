@@ -1,0 +1,10 @@
+# A bot that finds an installed staralgo: find_package(staralgo CONFIG).
+cmake_minimum_required(VERSION 3.25)
+project(staralgo_consumer_find_package LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(staralgo 0.1 CONFIG REQUIRED)
+if(NOT EXISTS "${STARALGO_DATA_DIR}/maps/sscait/FightingSpirit.map")
+  message(FATAL_ERROR "STARALGO_DATA_DIR (${STARALGO_DATA_DIR}) does not hold the bundled maps")
+endif()
+add_executable(consumer ${CMAKE_CURRENT_SOURCE_DIR}/../common/consumer.cpp)
+target_link_libraries(consumer PRIVATE staralgo::staralgo)
