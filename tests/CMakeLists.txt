@@ -39,7 +39,8 @@ if(TARGET staralgo)
   add_test(NAME cli.bench_from_elsewhere COMMAND ${SA} bench --expect ${PROJECT_SOURCE_DIR}/data/bench_signature.json WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_test(NAME cli.version COMMAND ${SA} --version)
   # Usage errors exit 2 like bad input (docs/formats.md, exit codes).
-  foreach(case "frobnicate" "plan;--budget-ms;abc" "match;--games;0;--scenario;x.json")
+  foreach(case "frobnicate" "plan;--budget-ms;abc" "match;--games;0;--scenario;x.json" "plan;--scenario;x.json;--threads;0"
+               "plan;--scenario;x.json;--iterations;-1" "plan;--scenario;x.json;--budget-ms;inf" "match;--scenario;x.json;--threads;-3")
     string(MAKE_C_IDENTIFIER "${case}" id)
     add_test(NAME cli.usage_exit_2_${id} COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:staralgo>;${case}" -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_code.cmake)
     set_tests_properties(cli.usage_exit_2_${id} PROPERTIES LABELS "unit;cli")

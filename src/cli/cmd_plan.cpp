@@ -123,9 +123,11 @@ Command register_plan(CLI::App& app) {
   sub->add_option("--scenario", o->scenario, "Scenario JSON (docs/formats.md)")->required();
   sub->add_option("--map", o->map, "Map: .map grid (analysed) or region-graph .json; default: the scenario's map");
   sub->add_option("--algo", o->algo, "Algorithm spec name[:key=value,...] ('staralgo algorithms' lists every algorithm and key)");
-  sub->add_option("--budget-ms", o->budget_ms, "Wall-clock budget in ms (0: none, then --iterations is required)");
-  sub->add_option("--iterations", o->iterations, "Iteration (MCTSCD) or node (Negamax) cap; deterministic with --seed");
-  sub->add_option("--threads", o->threads, "Search workers (1..16)");
+  sub->add_option("--budget-ms", o->budget_ms, "Wall-clock budget in ms (0: none, then --iterations is required)")
+      ->check(CLI::Range(0.0, 60000.0));
+  sub->add_option("--iterations", o->iterations, "Iteration (MCTSCD) or node (Negamax) cap; deterministic with --seed")
+      ->check(CLI::Range(0.0, 1e9));
+  sub->add_option("--threads", o->threads, "Search workers (1..16)")->check(CLI::Range(1, 16));
   sub->add_option("--parallel", o->parallel, "MCTSCD parallel mode: root or tree");
   sub->add_option("--seed", o->seed, "Random seed");
   sub->add_option("--side", o->side, "Which scenario side plans (0 or 1)")->check(CLI::Range(0, 1));
