@@ -38,6 +38,14 @@ if(TARGET staralgo)
   # From another directory, without --data, bench finds the data itself.
   add_test(NAME cli.bench_from_elsewhere COMMAND ${SA} bench --expect ${PROJECT_SOURCE_DIR}/data/bench_signature.json WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_test(NAME cli.version COMMAND ${SA} --version)
+  # Every JSON output against its schema (docs/schemas), with Debian's python3 and python3-jsonschema.
+  find_program(STARALGO_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT STARALGO_SYSTEM_PYTHON)
+    find_program(STARALGO_SYSTEM_PYTHON python3)
+  endif()
+  add_test(NAME cli.json_outputs_match_schemas
+           COMMAND ${STARALGO_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate_outputs.py ${SA} ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/docs/schemas)
+  set_tests_properties(cli.json_outputs_match_schemas PROPERTIES LABELS "unit;cli" TIMEOUT 300)
   # Usage errors exit 2 like bad input (docs/formats.md, exit codes).
   foreach(case "frobnicate" "plan;--budget-ms;abc" "match;--games;0;--scenario;x.json" "plan;--scenario;x.json;--threads;0"
                "plan;--scenario;x.json;--iterations;-1" "plan;--scenario;x.json;--budget-ms;inf" "match;--scenario;x.json;--threads;-3")

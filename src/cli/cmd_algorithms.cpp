@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_output.h"
 #include "staralgo/planner/algorithm_spec.h"
 
 namespace staralgo::cli {
@@ -26,8 +27,7 @@ int run_algorithms(bool json) {
     fmt::print("{}", planner::algorithms_help());
     return 0;
   }
-  nlohmann::ordered_json j;
-  j["format"] = "staralgo-algorithms";
+  nlohmann::ordered_json j = json_header("staralgo-algorithms");
   auto& algos = j["algorithms"] = nlohmann::ordered_json::array();
   for (const planner::AlgorithmInfo& a : planner::algorithm_catalog()) {
     nlohmann::ordered_json e{{"name", a.name}, {"description", a.description}};

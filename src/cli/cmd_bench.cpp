@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "json_output.h"
 #include "map_source.h"
 #include "staralgo/core/clock.h"
 #include "staralgo/core/error.h"
@@ -95,7 +96,7 @@ nlohmann::ordered_json signature(const std::string& data) {
         ++plans;
       }
   }
-  nlohmann::ordered_json j;
+  nlohmann::ordered_json j = json_header("staralgo-bench");
   j["signature"] = fmt::format("{:016x}", hash.h);
   j["plans"] = plans;
   j["iterations"] = iterations;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_output.h"
 #include "staralgo/core/error.h"
 #include "staralgo/model/fight.h"
 
@@ -42,7 +43,7 @@ int run_combat(const CombatOptions& o) {
   const model::FightOutcome r = model::simulate_fight(cat, a, b, fo);
   const char* winner = r.winner == Player::kMax ? "a" : r.winner == Player::kMin ? "b" : "draw";
   if (o.json) {
-    nlohmann::ordered_json j;
+    nlohmann::ordered_json j = json_header("staralgo-combat");
     j["model"] = o.model;
     j["winner"] = winner;
     j["frames"] = static_cast<int>(std::lround(r.frames));

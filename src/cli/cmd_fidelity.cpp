@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "json_output.h"
 #include "staralgo/core/error.h"
 #include "staralgo/model/fidelity.h"
 
@@ -28,7 +29,9 @@ int run_fidelity(const FidelityOptions& o) {
     if (!p.naive && p.options.damage.per_hit_rules) p.options.combat.splash_weight = o.splash;
   const auto reports = model::evaluate_fidelity(model::UnitCatalog::standard(), ss.str(), predictors, o.data);
   if (o.json) {
-    auto arr = nlohmann::ordered_json::array();
+    nlohmann::ordered_json out = json_header("staralgo-fidelity");
+    out["data"] = o.data;
+    auto& arr = out["predictors"] = nlohmann::ordered_json::array();
     for (const auto& r : reports) {
       nlohmann::ordered_json j;
       j["predictor"] = r.predictor;
@@ -37,7 +40,7 @@ int run_fidelity(const FidelityOptions& o) {
       for (const auto& [cat, s] : r.by_category) j["by_category"][cat] = {{"fights", s.fights}, {"agreement", s.rate()}};
       arr.push_back(j);
     }
-    fmt::print("{}\n", arr.dump(1));
+    fmt::print("{}\n", out.dump(1));
     return 0;
   }
   std::vector<std::string> cats;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_output.h"
 #include "staralgo/core/error.h"
 #include "staralgo/mapping/map_analyzer.h"
 
@@ -33,7 +34,7 @@ int run_analyze(const MapOptions& o) {
   for (const auto& r : g.regions())
     for (const auto& b : r.bases) (b.is_start ? starts : bases)++;
   if (o.json) {
-    nlohmann::ordered_json j;
+    nlohmann::ordered_json j = json_header("staralgo-map");
     j["map"] = grid.name;
     j["width"] = grid.width;
     j["height"] = grid.height;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_output.h"
 #include "map_source.h"
 #include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/core/clock.h"
@@ -112,7 +113,7 @@ void print_result(const MatchOptions& o, const planner::MatchResult& r) {
   const double a_per_call = decisions ? static_cast<double>(a_it) / decisions : 0.0;
   const double b_per_call = decisions ? static_cast<double>(b_it) / decisions : 0.0;
   if (o.json) {
-    nlohmann::ordered_json j;
+    nlohmann::ordered_json j = json_header("staralgo-match");
     j["a"] = o.a;
     j["b"] = o.b;
     j["scenarios"] = o.scenarios;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_output.h"
 #include "map_source.h"
 #include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/core/error.h"
@@ -55,7 +56,7 @@ int run_plan(const PlanOptions& o) {
   const auto& st = plan.stats;
 
   if (o.json) {
-    nlohmann::ordered_json j;
+    nlohmann::ordered_json j = json_header("staralgo-plan");
     j["algorithm"] = plan.algorithm;
     j["map"] = map.graph.map_name();
     j["scenario"] = sc.name;

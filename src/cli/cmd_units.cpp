@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_output.h"
 #include "staralgo/model/damage_table.h"
 #include "staralgo/model/unit_catalog.h"
 
@@ -42,10 +43,11 @@ int run_units(const UnitsOptions& opt) {
   const SizeRefs ground{0, 2, 5}, air{47, 60, 12};
   if (opt.name.empty()) {
     if (opt.json) {
-      auto arr = nlohmann::ordered_json::array();
+      nlohmann::ordered_json out = json_header("staralgo-units");
+      auto& arr = out["units"] = nlohmann::ordered_json::array();
       for (UnitTypeId id : cat.ids())
         if (cat.type(id).is_plannable) arr.push_back({{"id", id}, {"name", cat.type(id).name}});
-      fmt::print("{}\n", arr.dump());
+      fmt::print("{}\n", out.dump());
     } else {
       for (UnitTypeId id : cat.ids())
         if (cat.type(id).is_plannable) fmt::print("{:4d} {}\n", id, cat.type(id).name);
@@ -54,7 +56,7 @@ int run_units(const UnitsOptions& opt) {
   }
   const model::UnitType& u = cat.by_name(opt.name);
   if (opt.json) {
-    nlohmann::ordered_json j;
+    nlohmann::ordered_json j = json_header("staralgo-unit");
     j["id"] = u.id;
     j["name"] = u.name;
     j["hit_points"] = u.hit_points;
