@@ -13,6 +13,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"staralgo: squad movement planning for StarCraft: Brood War (MCTSCD and Negamax)"};
   app.set_version_flag("--version", std::string("staralgo ") + staralgo::version());
+  app.option_defaults()->always_capture_default();  // --help shows every option's default
   app.require_subcommand(1);
   const std::vector<staralgo::cli::Command> commands = {
       staralgo::cli::register_units(app),
