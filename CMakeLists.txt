@@ -13,6 +13,8 @@ option(STARALGO_BUILD_CLI "Build the staralgo command-line tool" ${PROJECT_IS_TO
 # Position-independent code, so the static libraries can go into a shared object (an OpenBW bot,
 # a Python module, a JNA library).
 option(STARALGO_PIC "Build position-independent code" ON)
+# fmt as a header-only library: no libfmt.so to ship beside a bot (a Windows DLL, a JNA library).
+option(STARALGO_FMT_HEADER_ONLY "Use fmt header-only (fmt::fmt-header-only) instead of the shared libfmt" OFF)
 option(STARALGO_INSTALL "Generate install rules (headers, libraries, CMake package, pkg-config, data)" ${PROJECT_IS_TOP_LEVEL})
 set(STARALGO_PGO "" CACHE STRING "PGO mode: '' (off), 'generate' or 'use'")
 set(STARALGO_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-data" CACHE PATH "Where PGO profiles are written/read")
@@ -36,6 +38,11 @@ include(StaralgoPgo)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
+if(STARALGO_FMT_HEADER_ONLY)
+  set(STARALGO_FMT fmt::fmt-header-only)
+else()
+  set(STARALGO_FMT fmt::fmt)
+endif()
 if(STARALGO_WITH_TBB)
   find_package(TBB REQUIRED)
 endif()

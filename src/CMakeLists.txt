@@ -49,22 +49,22 @@ add_library(staralgo_model STATIC
   model/fidelity.cpp)
 add_library(staralgo::model ALIAS staralgo_model)
 target_include_directories(staralgo_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
-target_link_libraries(staralgo_model PUBLIC staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(staralgo_model PUBLIC staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> nlohmann_json::nlohmann_json ${STARALGO_FMT})
 
 # ---- mapping: region graphs from walkability grids ----------------------------------------
 add_library(staralgo_mapping STATIC mapping/walk_grid.cpp mapping/map_analyzer.cpp mapping/svg.cpp)
 add_library(staralgo::mapping ALIAS staralgo_mapping)
-target_link_libraries(staralgo_mapping PUBLIC staralgo_model PRIVATE $<BUILD_INTERFACE:staralgo_warnings> fmt::fmt)
+target_link_libraries(staralgo_mapping PUBLIC staralgo_model PRIVATE $<BUILD_INTERFACE:staralgo_warnings> ${STARALGO_FMT})
 
 # ---- search: algorithms against the DurativeGame concept (no StarCraft) ----------------------
 add_library(staralgo_search STATIC search/mctscd_params.cpp search/negamax_params.cpp)
 add_library(staralgo::search ALIAS staralgo_search)
-target_link_libraries(staralgo_search PUBLIC staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> fmt::fmt)
+target_link_libraries(staralgo_search PUBLIC staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> ${STARALGO_FMT})
 
 # ---- sched: thread backends (executors) --------------------------------------------------------
 add_library(staralgo_sched STATIC sched/executors.cpp)
 add_library(staralgo::sched ALIAS staralgo_sched)
-target_link_libraries(staralgo_sched PUBLIC staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> fmt::fmt)
+target_link_libraries(staralgo_sched PUBLIC staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> ${STARALGO_FMT})
 if(STARALGO_WITH_TBB)
   target_compile_definitions(staralgo_sched PRIVATE STARALGO_WITH_TBB=1)
   target_link_libraries(staralgo_sched PRIVATE TBB::tbb)
@@ -87,7 +87,7 @@ target_include_directories(staralgo_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} 
 # The planner includes search (engines, stats), sched (executors) and model; not mapping (a bot or
 # the CLI brings its own region graph; the umbrella target links mapping for them).
 target_link_libraries(staralgo_planner PUBLIC staralgo_search staralgo_sched staralgo_model
-                      PRIVATE $<BUILD_INTERFACE:staralgo_warnings> fmt::fmt nlohmann_json::nlohmann_json)
+                      PRIVATE $<BUILD_INTERFACE:staralgo_warnings> ${STARALGO_FMT} nlohmann_json::nlohmann_json)
 
 # ---- umbrella --------------------------------------------------------------------------------
 add_library(staralgo_staralgo INTERFACE)

@@ -7,7 +7,8 @@ file(MAKE_DIRECTORY ${WORK})
 set(prefix ${WORK}/prefix)
 set(args -S ${consumer} -B ${WORK}/build -DCMAKE_BUILD_TYPE=Release)
 if(KIND STREQUAL "subdirectory")
-  list(APPEND args -DSTARALGO_SOURCE_DIR=${SOURCE})
+  # Also the build a DLL wants: fmt header-only, no oneTBB, no mimalloc (nothing to ship beside it).
+  list(APPEND args -DSTARALGO_SOURCE_DIR=${SOURCE} -DSTARALGO_FMT_HEADER_ONLY=ON -DSTARALGO_WITH_TBB=OFF -DSTARALGO_WITH_MIMALLOC=OFF)
 else()
   # Install this build of staralgo into a private prefix first.
   execute_process(COMMAND ${CMAKE_COMMAND} --install ${BINARY} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)

@@ -13,3 +13,7 @@ endforeach()
 add_executable(consumer ${CMAKE_CURRENT_SOURCE_DIR}/../common/consumer.cpp)
 target_link_libraries(consumer PRIVATE staralgo::staralgo)
 enable_testing()
+# Built with fmt header-only and no optional backend: the consumer must not need libfmt, oneTBB or
+# mimalloc at run time.
+add_custom_command(TARGET consumer POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:consumer> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_shared_deps.cmake)
