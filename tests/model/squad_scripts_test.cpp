@@ -216,14 +216,20 @@ TEST(SteppedFights, HaveTheWinnerOfTheFightAdvancedAtOnce) {
 // A group fires its first volley once per fight, however the fight is cut into steps: three
 // Siege Mode tanks one-shot three Zerglings at once, and 24 one-frame steps kill no more than one
 // 24-frame step (re-firing the volley every step would kill three more each frame).
-TEST(SteppedFights, TheFirstVolleyIsFiredOncePerFight) {
-  ModelFixture f;
+// Two armies in region 5 at frame 1000, holding for good: nobody decides, the fight runs.
+GameState standing_fight(ModelFixture& f, const char* a, int na, const char* b, int nb) {
   GameState s;
   s.set_frame(1000);
-  f.add(s, Player::kMax, "Terran_Siege_Tank_Siege_Mode", 3, 5);
-  f.add(s, Player::kMin, "Zerg_Zergling", 40, 5);
+  f.add(s, Player::kMax, a, na, 5);
+  f.add(s, Player::kMin, b, nb, 5);
   f.fm->normalize_root(s);
   for (Group& g : s.groups()) g.order = Order::kIdle, g.end = kFrameNever / 2;
+  return s;
+}
+
+TEST(SteppedFights, TheFirstVolleyIsFiredOncePerFight) {
+  ModelFixture f;
+  const GameState s = standing_fight(f, "Terran_Siege_Tank_Siege_Mode", 3, "Zerg_Zergling", 40);
   GameState once = s, stepped = s;
   f.fm->advance(once, s.frame() + 24);
   for (int k = 0; k < 24; ++k) f.fm->advance(stepped, stepped.frame() + 1);
@@ -239,12 +245,7 @@ TEST(SteppedFights, TheFirstVolleyIsFiredOncePerFight) {
 
 TEST(SteppedFights, TenZealotsBeatSixDragoonsInOneFrameSteps) {
   ModelFixture f;
-  GameState s;
-  s.set_frame(1000);
-  f.add(s, Player::kMax, "Protoss_Zealot", 10, 5);
-  f.add(s, Player::kMin, "Protoss_Dragoon", 6, 5);
-  f.fm->normalize_root(s);
-  for (Group& g : s.groups()) g.order = Order::kIdle, g.end = kFrameNever / 2;
+  GameState s = standing_fight(f, "Protoss_Zealot", 10, "Protoss_Dragoon", 6);
   for (int k = 0; k < 2000 && !f.fm->terminal(s); ++k) f.fm->advance(s, s.frame() + 1);
   EXPECT_EQ(s.unit_count(Player::kMin), 0);
   EXPECT_GE(s.unit_count(Player::kMax), 5);
