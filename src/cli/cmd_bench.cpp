@@ -128,7 +128,7 @@ int run_bench(const BenchOptions& o) {
     nlohmann::ordered_json want;  // the same type as j: comparing json with ordered_json is ambiguous
     try {
       want = nlohmann::ordered_json::parse(ss.str());
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
       throw ParseError(fmt::format("{}: malformed JSON: {}", o.expect, e.what()));
     }
     for (const char* k : {"signature", "plans", "iterations", "nodes"})

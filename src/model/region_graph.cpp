@@ -250,7 +250,7 @@ RegionGraph RegionGraph::from_json(const std::string& text, const std::string& s
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
     throw ParseError(fmt::format("{}: invalid JSON: {}", source, e.what()));
   }
   try {

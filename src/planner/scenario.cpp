@@ -21,7 +21,7 @@ using nlohmann::json;
 json parse_json(const std::string& text, const std::string& source) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
     throw ParseError(fmt::format("{}: malformed JSON: {}", source, e.what()));
   }
 }

@@ -66,6 +66,7 @@ TEST(RegionGraph, RejectsInconsistentInput) {
     }
   };
   expect_msg("{", "invalid JSON");
+  expect_msg(R"({"regions":[{"id":0,"center":[1e999,0]}],"chokepoints":[]})", "g.json: invalid JSON");  // out of double range
   expect_msg(R"({"regions":[{"id":0,"center":[0,0]},{"id":0,"center":[1,1]}],"chokepoints":[]})", "duplicate region id 0");
   expect_msg(R"({"regions":[{"id":0,"center":[0,0]}],"chokepoints":[{"regions":[0,3],"center":[0,0],"width":5}]})", "region 3 does not exist");
   expect_msg(R"({"regions":[{"id":0,"center":[0,0]},{"id":1,"center":[9,0]}],"chokepoints":[{"regions":[0,1],"center":[0,0],"width":-5}]})", "chokepoints[0]");

@@ -77,6 +77,7 @@ TEST(Scenario, MalformedFilesNameTheProblem) {
     }
   };
   fails("{", "t.json: malformed JSON");
+  fails(R"({"frame": 1e999, "sides": [{}, {}]})", "t.json: malformed JSON");  // out of double range: still our error
   fails(R"({"sides": []})", "needs exactly 2 sides");
   fails(R"({"sidez": []})", "unknown field 'sidez'");
   fails(R"({"sides": [{"squads": [{"units": [{"type": "Terran_Marine"}]}]}, {}]})", "sides[0].squads[0].units[0]: missing 'at'");
