@@ -246,6 +246,25 @@ const nlohmann::json& field(const nlohmann::json& o, const char* name, const std
 }
 }  // namespace
 
+namespace {
+
+// Unknown fields are errors, as docs/formats.md promises: a typo ("chokepionts") must not be
+// silently ignored.
+void only_fields(const nlohmann::json& j, std::initializer_list<const char*> known, const std::string& where) {
+  if (!j.is_object()) throw ParseError(where + ": must be an object");
+  for (const auto& item : j.items()) {
+    bool ok = false;
+    for (const char* k : known) ok |= item.key() == k;
+    if (!ok) {
+      std::string list;
+      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      throw ParseError(fmt::format("{}: unknown field '{}' (known: {})", where, item.key(), list));
+    }
+  }
+}
+
+}  // namespace
+
 RegionGraph RegionGraph::from_json(const std::string& text, const std::string& source) {
   nlohmann::json j;
   try {
@@ -255,8 +274,10 @@ RegionGraph RegionGraph::from_json(const std::string& text, const std::string& s
   }
   try {
     Builder b;
+    only_fields(j, {"format", "version", "map", "air_neighbour_radius_px", "components", "regions", "chokepoints"}, source);
     if (j.contains("map")) {
       const auto& m = j["map"];
+      only_fields(m, {"name", "width_px", "height_px"}, source + ": map");
       b.set_map(m.value("name", std::string()), m.value("width_px", 0), m.value("height_px", 0));
     }
     if (j.contains("air_neighbour_radius_px")) b.set_air_neighbour_radius(j["air_neighbour_radius_px"].get<float>());
@@ -265,6 +286,7 @@ RegionGraph RegionGraph::from_json(const std::string& text, const std::string& s
     std::vector<const nlohmann::json*> by_id(rs.size(), nullptr);
     for (std::size_t i = 0; i < rs.size(); ++i) {
       const std::string where = fmt::format("{}: regions[{}]", source, i);
+      only_fields(rs[i], {"id", "center", "size_px2", "component", "bases"}, where);
       const auto& idv = field(rs[i], "id", where);
       if (!idv.is_number_integer()) throw ParseError(where + ": 'id' is not an integer");
       const long long id = idv.get<long long>();
@@ -278,8 +300,10 @@ RegionGraph RegionGraph::from_json(const std::string& text, const std::string& s
       const std::string where = fmt::format("{}: region {}", source, id);
       std::vector<Base> bases;
       if (r.contains("bases"))
-        for (const auto& bj : r["bases"])
+        for (const auto& bj : r["bases"]) {
+          only_fields(bj, {"position", "start"}, where + " base");
           bases.push_back(Base{read_pos(field(bj, "position", where), where + " base"), bj.value("start", false)});
+        }
       b.add_region(read_pos(field(r, "center", where), where + ".center"), r.value("size_px2", 0.0f), std::move(bases));
     }
     const auto& cs = field(j, "chokepoints", source);
@@ -287,6 +311,7 @@ RegionGraph RegionGraph::from_json(const std::string& text, const std::string& s
     for (std::size_t i = 0; i < cs.size(); ++i) {
       const std::string where = fmt::format("{}: chokepoints[{}]", source, i);
       const auto& c = cs[i];
+      only_fields(c, {"id", "regions", "center", "ends", "width"}, where);
       const auto& regs = field(c, "regions", where);
       if (!regs.is_array() || regs.size() != 2 || !regs[0].is_number_integer() || !regs[1].is_number_integer())
         throw ParseError(where + ": 'regions' must be [a, b]");

@@ -72,6 +72,9 @@ TEST(RegionGraph, RejectsInconsistentInput) {
   expect_msg(R"({"regions":[{"id":0,"center":[0,0]},{"id":1,"center":[9,0]}],"chokepoints":[{"regions":[0,1],"center":[0,0],"width":-5}]})", "chokepoints[0]");
   expect_msg(R"({"regions":[{"id":0,"center":"x"}],"chokepoints":[]})", "center");
   expect_msg(R"({"chokepoints":[]})", "regions");
+  // Unknown fields are errors (a typo must not be ignored), naming the field and the known ones.
+  expect_msg(R"({"regions":[{"id":0,"center":[0,0]}],"chokepionts":[]})", "unknown field 'chokepionts'");
+  expect_msg(R"({"regions":[{"id":0,"center":[0,0],"centre":[1,1]}],"chokepoints":[]})", "regions[0]: unknown field 'centre'");
 }
 
 TEST(RegionGraph, AtLeast255Regions) {
