@@ -37,7 +37,9 @@ class DecreasedDpf final : public CombatModel {
     float time = 0;
     bool finished = false;
     float rate[2][kMaxGroups];
-    float volley[2][kMaxGroups] = {};
+    float volley[2][kMaxGroups];  // pending first attacks; only the n[s] entries in use are zeroed
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < in.n[s]; ++j) volley[s][j] = 0;
     bool any_volley = false;
     // Guard against pathological loops: every step kills a unit or activates a group.
     for (int step = 0; step < 100000; ++step) {
