@@ -55,7 +55,7 @@ FightOutcome simulate_fight(const UnitCatalog& catalog, const Army& a, const Arm
       if (!catalog.contains(e.type)) throw InvalidArgument(fmt::format("unknown unit type id {}", e.type));
       if (e.count < 0 || !(e.hp >= 0) || !std::isfinite(e.hp))
         throw InvalidArgument(fmt::format("{}: negative count or hit points not finite", catalog.type(e.type).name));
-      Combatant& c = in.side[s][in.n[s]++];
+      Combatant& c = in.add(s);
       c.type = e.type;
       c.count = static_cast<float>(e.count);
       c.hp = e.hp > 0 ? e.hp : static_cast<float>(std::max(1, catalog.type(e.type).max_pool()));

@@ -63,10 +63,20 @@ bool ForwardModel::terminal(const GameState& s) const noexcept {
 }
 
 Player ForwardModel::to_move(const GameState& s) const noexcept {
-  if (terminal(s)) return Player::kNone;
-  const bool max_ready = s.has_ready(Player::kMax), min_ready = s.has_ready(Player::kMin);
-  if (max_ready && min_ready) return s.first_mover();
-  return max_ready ? Player::kMax : (min_ready ? Player::kMin : Player::kNone);
+  // One pass for what terminal() and two has_ready() scans would each read (a playout asks
+  // this before every decision).
+  bool any[2] = {false, false}, mobile[2] = {false, false}, ready[2] = {false, false};
+  const Frame now = s.frame();
+  for (const Group& g : s.groups()) {
+    const int side = index_of(g.player);
+    any[side] = true;
+    if (g.is_building()) continue;
+    mobile[side] = true;
+    ready[side] |= g.end <= now;
+  }
+  if (!any[0] || !any[1] || (!mobile[0] && !mobile[1])) return Player::kNone;
+  if (ready[0] && ready[1]) return s.first_mover();
+  return ready[0] ? Player::kMax : (ready[1] ? Player::kMin : Player::kNone);
 }
 
 bool ForwardModel::exposed(const Group& g, Frame now) const noexcept {
@@ -165,8 +175,7 @@ int ForwardModel::build_input(const GameState& s, RegionId r, CombatInput& in) c
     const Group& g = s.group(i);
     if (g.region != r || g.count == 0 || !exposed(g, now)) continue;
     const int side = index_of(g.player);
-    Combatant& c = in.side[side][in.n[side]++];
-    c = Combatant{};
+    Combatant& c = in.add(side);
     c.group = static_cast<std::int16_t>(i);
     c.type = g.type;
     c.shoots = g.order != Order::kMove && g.order != Order::kRetreat;
@@ -255,8 +264,10 @@ void ForwardModel::schedule_attacks(GameState& s, RegionId r) const noexcept {
 }
 
 void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> actions) const noexcept {
-  const bool simultaneous = s.has_ready(Player::kMax) && s.has_ready(Player::kMin);
   const Frame now = s.frame();
+  bool ready[2] = {false, false};
+  for (const Group& g : s.groups()) ready[index_of(g.player)] |= !g.is_building() && g.end <= now;
+  const bool simultaneous = ready[0] && ready[1];
   RegionId attack_regions[kMaxGroups];
   int n_attack = 0;
   for (const GroupAction& ga : actions) {
@@ -322,7 +333,7 @@ void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> ac
 
 void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
   RegionId regions[kMaxGroups];
-  CombatInput in;  // 8 KB: built once per call, refilled per fight
+  CombatInput in;  // built once per call (not zeroed), refilled per fight
   for (int guard = 0; guard < 100000; ++guard) {
     // One pass: is the game over, is anyone ready, and when is the next event.
     const Frame now = s.frame();
@@ -347,14 +358,16 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
     // Fights in every region in contact progress by dt. Only regions holding groups of both
     // players can be in contact (a cheap filter before the pairwise test).
     int nr = 0;
-    std::uint8_t present[kMaxGroups];
-    for (const Group& g : s.groups()) {
+    std::uint8_t present[kMaxGroups], slot_of[kMaxGroups];  // slot_of[i]: group i's region in regions[]
+    for (int i = 0; i < s.size(); ++i) {
+      const Group& g = s.group(i);
       const int k = static_cast<int>(std::find(regions, regions + nr, g.region) - regions);
       if (k == nr) regions[nr] = g.region, present[nr++] = 0;
       present[k] |= static_cast<std::uint8_t>(1u << index_of(g.player));
+      slot_of[i] = static_cast<std::uint8_t>(k);
     }
     bool deaths = false;
-    std::uint8_t fought[kMaxGroups];  // present[k] gets bit 2 when region k fought this step
+    std::uint8_t fought[kMaxGroups];  // fought[k]: region k fought this step
     for (int k = 0; k < nr && dt > 0; ++k) {
       fought[k] = 0;
       if (present[k] != 3 || !in_contact(s, regions[k])) continue;
@@ -369,9 +382,9 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
     // Time served in a fight counts towards the approach delay of the next step; a group not
     // fighting starts afresh.
     if (dt > 0)
-      for (Group& g : s.groups()) {
-        const int k = static_cast<int>(std::find(regions, regions + nr, g.region) - regions);
-        const bool in_fight = k < nr && fought[k] && exposed(g, now);
+      for (int i = 0; i < s.size(); ++i) {
+        Group& g = s.group(i);
+        const bool in_fight = fought[slot_of[i]] && exposed(g, now);
         g.engaged = in_fight ? static_cast<std::uint8_t>(std::min(255.0f, std::round((2.0f * g.engaged + dt) / 2.0f))) : 0;
         if (!in_fight) g.flags &= static_cast<std::uint8_t>(~Group::kFlagFired);
       }

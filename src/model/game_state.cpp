@@ -31,14 +31,26 @@ int GameState::unit_count(Player p) const noexcept {
   return n;
 }
 
+namespace {
+// What two groups must share to merge, packed so the quadratic pass compares one word.
+std::uint64_t merge_key(const Group& g) noexcept {
+  return static_cast<std::uint64_t>(g.type) | static_cast<std::uint64_t>(g.player) << 8 | static_cast<std::uint64_t>(g.order) << 16 |
+         static_cast<std::uint64_t>(g.region) << 24 | static_cast<std::uint64_t>(g.target) << 40;
+}
+}  // namespace
+
 void GameState::merge_groups() noexcept {
+  std::uint64_t keys[kMaxGroups];
+  for (int i = 0; i < size_; ++i) keys[i] = merge_key(groups_[i]);
   for (int i = 0; i < size_; ++i) {
     Group& a = groups_[i];
     for (int j = i + 1; j < size_;) {
+      if (keys[j] != keys[i]) {
+        ++j;
+        continue;
+      }
       const Group& b = groups_[j];
-      const bool same = a.player == b.player && a.type == b.type && a.region == b.region &&
-                        a.order == b.order && a.target == b.target &&
-                        ((a.end <= frame_ && b.end <= frame_) || a.end == b.end);
+      const bool same = (a.end <= frame_ && b.end <= frame_) || a.end == b.end;
       if (same && a.count + b.count <= 0xFFFF) {
         const std::int64_t total = static_cast<std::int64_t>(a.hp) * a.count + static_cast<std::int64_t>(b.hp) * b.count;
         a.count = static_cast<std::uint16_t>(a.count + b.count);
@@ -46,6 +58,7 @@ void GameState::merge_groups() noexcept {
         a.start = std::min(a.start, b.start);
         a.end = std::min(a.end, b.end);
         remove(j);
+        for (int k = j; k < size_; ++k) keys[k] = keys[k + 1];
       } else {
         ++j;
       }

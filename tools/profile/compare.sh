@@ -3,12 +3,16 @@
 # each round runs A then B (then B then A the next round, to cancel drift) and takes the ratio
 # of their iterations per second; prints the median ratio and its range.
 # Usage: tools/profile/compare.sh BIN_A BIN_B [ROUNDS] [ITERATIONS]
+#   SCENARIO=name (default fightingspirit-mid) and ALGO=spec (default: the planner's default)
+#   choose the workload; both binaries read this checkout's data/.
 set -euo pipefail
 A=$1; B=$2; ROUNDS=${3:-9}; ITER=${4:-4000}
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
-SCEN="$ROOT/data/scenarios/fightingspirit-mid.json"
+SCEN="$ROOT/data/scenarios/${SCENARIO:-fightingspirit-mid}.json"
+ALGO_ARGS=()
+if [[ -n "${ALGO:-}" ]]; then ALGO_ARGS=(--algo "$ALGO"); fi
 rate() {  # iterations per second of one capped search
-  local out; out=$("$1" plan --scenario "$SCEN" --budget-ms 0 --iterations "$ITER" --seed 3 --json)
+  local out; out=$("$1" plan --scenario "$SCEN" "${ALGO_ARGS[@]}" --budget-ms 0 --iterations "$ITER" --seed 3 --json)
   local it us
   it=$(grep -o '"iterations":[0-9]*' <<<"$out" | head -1 | cut -d: -f2)
   us=$(grep -o '"elapsed_us":[0-9]*' <<<"$out" | head -1 | cut -d: -f2)

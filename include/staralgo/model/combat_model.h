@@ -68,9 +68,18 @@ struct Combatant {
 
 /// Both sides of one fight. Side index = index_of(Player).
 struct CombatInput {
-  std::array<std::array<Combatant, kMaxGroups>, 2> side;
+  /// The entries are left unwritten: only side[s][0..n[s]) is ever read, and each is written
+  /// when added (add()), so a fight costs what it holds, not 6 KB of zeroing per input (the
+  /// forward model builds one per advance).
+  CombatInput() noexcept {}
+  union {
+    std::array<std::array<Combatant, kMaxGroups>, 2> side;
+  };
   std::array<int, 2> n{0, 0};
   const DamageTable* table = nullptr;
+
+  /// Appends a default combatant to side `s` (the caller checks capacity) and returns it.
+  Combatant& add(int s) noexcept { return side[s][n[s]++] = Combatant{}; }
 
   /// Units alive on a side.
   float alive(int s) const noexcept;
