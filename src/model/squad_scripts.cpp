@@ -51,6 +51,10 @@ struct ScriptPortfolio::Situation {
   RegionId region[kMaxGroups];
   std::uint8_t flags[kMaxGroups];
   float own_pool[kMaxGroups];  ///< own mobile hit points there (points)
+  // Per-squad memos, filled on first use by goal_of (the scripts of one squad ask the same
+  // questions of the same regions): can the squad hurt an enemy there, its strength ratio there.
+  mutable std::int8_t hurt[kMaxGroups];  ///< -1 unknown, else 0 / 1
+  mutable double ratio[kMaxGroups];      ///< NaN unknown
 };
 
 void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) const noexcept {
@@ -63,6 +67,8 @@ void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) co
       out.region[k] = g.region;
       out.flags[k] = 0;
       out.own_pool[k] = 0;
+      out.hurt[k] = -1;
+      out.ratio[k] = std::numeric_limits<double>::quiet_NaN();
       ++out.n;
     }
     if (g.player != p) {
@@ -183,14 +189,22 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
   };
   auto hurtable = [&](int k) {
     if (!(sit.flags[k] & Situation::kEnemy)) return false;
+    if (sit.hurt[k] >= 0) return sit.hurt[k] > 0;
+    bool hurt = false;
     for (const Group& e : s.groups()) {
       if (e.region != sit.region[k] || e.player == q.player) continue;
-      for (int m = 0; m < q.n; ++m) {
+      for (int m = 0; m < q.n && !hurt; ++m) {
         const Group& g = s.group(q.members[m]);
-        if (model_->damage().dpf(g.player, g.type, e.type) > 0) return true;
+        hurt = model_->damage().dpf(g.player, g.type, e.type) > 0;
       }
+      if (hurt) break;
     }
-    return false;
+    sit.hurt[k] = hurt ? 1 : 0;
+    return hurt;
+  };
+  auto ratio_of = [&](int k) {
+    if (std::isnan(sit.ratio[k])) sit.ratio[k] = ratio_at(s, q, sit.region[k]);
+    return sit.ratio[k];
   };
   auto fall_back = [&] {
     // Already home (own buildings, no enemies): stay, instead of walking between two bases.
@@ -222,17 +236,19 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
       }
       if (best < 0) return q.region;
       if (sit.region[best] != q.region || static_cast<double>(sit.own_pool[best]) < 0.7 * total) return sit.region[best];
-      const RegionId strike = nearest([&](int k) { return hurtable(k) && ratio_at(s, q, sit.region[k]) >= params_.raid_margin; });
+      const RegionId strike = nearest([&](int k) { return hurtable(k) && ratio_of(k) >= params_.raid_margin; });
       return strike == kNoRegion ? q.region : strike;
     }
     case Script::kRaid:
-      return nearest([&](int k) { return hurtable(k) && ratio_at(s, q, sit.region[k]) >= params_.raid_margin; });
+      return nearest([&](int k) { return hurtable(k) && ratio_of(k) >= params_.raid_margin; });
     case Script::kDefend:
       return nearest([&](int k) { return (sit.flags[k] & Situation::kOwnBuilding) && (sit.flags[k] & Situation::kEnemy); });
     case Script::kEngage: {
       const RegionId target = nearest(hurtable);
       if (target == kNoRegion) return kNoRegion;
-      if (ratio_at(s, q, target) >= params_.engage_margin) return target;
+      int kt = 0;
+      while (sit.region[kt] != target) ++kt;
+      if (ratio_of(kt) >= params_.engage_margin) return target;
       fight = false;
       return fall_back();
     }
