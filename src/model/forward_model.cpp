@@ -134,22 +134,29 @@ RegionId ForwardModel::retreat_target(const GameState& s, int gi) const noexcept
   return best;
 }
 
+ForwardModel::Contact ForwardModel::contact(const GameState& s, int gi) const noexcept {
+  const Group& g = s.group(gi);
+  const Frame now = s.frame();
+  Contact c;
+  for (const Group& e : s.groups()) {
+    if (e.player == g.player || e.region != g.region || e.count == 0 || !exposed(e, now)) continue;
+    c.enemy_here = true;
+    if (can_hurt(g.player, g.type, e.type)) c.can_hit = true;
+    if (e.order != Order::kMove && e.order != Order::kRetreat && can_hurt(e.player, e.type, g.type)) c.threatened = true;
+  }
+  return c;
+}
+
 int ForwardModel::legal_actions(const GameState& s, int gi, Action* out) const noexcept {
   const Group& g = s.group(gi);
   if (g.is_building()) {
     out[0] = {Order::kNothing, g.region};
     return 1;
   }
-  const Frame now = s.frame();
-  bool enemy_here = false, can_hit = false, threatened = false;
-  for (const Group& e : s.groups()) {
-    if (e.player == g.player || e.region != g.region || e.count == 0 || !exposed(e, now)) continue;
-    enemy_here = true;
-    if (can_hurt(g.player, g.type, e.type)) can_hit = true;
-    if (e.order != Order::kMove && e.order != Order::kRetreat && can_hurt(e.player, e.type, g.type)) threatened = true;
-  }
+  const Contact c = contact(s, gi);
+  const bool can_hit = c.can_hit;
   int n = 0;
-  if (enemy_here && (can_hit || threatened)) {
+  if (c.fighting()) {
     if (can_hit) out[n++] = {Order::kAttack, g.region};
     if (params_.allow_retreat || !can_hit) {
       const RegionId r = retreat_target(s, gi);

@@ -279,19 +279,44 @@ Action ScriptPortfolio::action_for(const Group& g, const Action* legal, int n_le
   return best ? *best : idle;
 }
 
+Action ScriptPortfolio::member_action(const GameState& s, int gi, bool fight, RegionId goal) const noexcept {
+  // action_for(legal_actions(...)) without building the list: the retreat target (a quadratic
+  // scan) is looked up only when the answer can be a retreat. A test holds the two equal.
+  const ForwardModel& fm = *model_;
+  const Group& g = s.group(gi);
+  if (g.is_building()) return {Order::kNothing, g.region};
+  const ForwardModel::Contact c = fm.contact(s, gi);
+  if (c.fighting()) {
+    if (fight && c.can_hit) return {Order::kAttack, g.region};
+    if (fm.params().allow_retreat || !c.can_hit) {
+      const RegionId r = fm.retreat_target(s, gi);
+      if (r != kNoRegion && fm.travel_frames(g, r) < kFrameNever) return {Order::kRetreat, r};
+    }
+    if (c.can_hit) return {Order::kAttack, g.region};
+  }
+  const Action idle{Order::kIdle, g.region};
+  if (goal == kNoRegion || goal == g.region || fm.damage().speed(g.player, g.type) <= 0) return idle;
+  const auto nb = g.is_flyer() ? fm.graph().air_neighbours(g.region) : fm.graph().neighbours(g.region);
+  const std::size_t moves = std::min<std::size_t>(nb.size(), kMaxActionsPerGroup - 1);  // legal_actions' cap
+  RegionId best = kNoRegion;
+  float best_d = distance(g.is_flyer(), g.region, goal);
+  for (std::size_t i = 0; i < moves; ++i) {
+    const float d = distance(g.is_flyer(), nb[i], goal);
+    if (d < best_d) best_d = d, best = nb[i];
+  }
+  return best == kNoRegion ? idle : Action{Order::kMove, best};
+}
+
 bool ScriptPortfolio::option_for(const GameState& s, const Squad& q, Script script, ScriptOption& out, Action* actions) const noexcept {
   const int sc = static_cast<int>(script);
   if (q.n == 0 || sc <= 0 || sc >= kScriptCount || !(params_.enabled & (1u << sc))) return false;
+  // Holding needs no map of the regions (it is the commonest decision of a playout).
   Situation sit;
-  situation(s, q.player, sit);
+  if (script != Script::kHold) situation(s, q.player, sit);
   bool fight = true;
   const RegionId goal = goal_of(script, s, q, sit, fight);
   if (goal == kNoRegion) return false;
-  for (int m = 0; m < q.n; ++m) {
-    Action buf[kMaxActionsPerGroup];
-    const int k = model_->legal_actions(s, q.members[m], buf);
-    actions[m] = action_for(s.group(q.members[m]), buf, k, fight, goal);
-  }
+  for (int m = 0; m < q.n; ++m) actions[m] = member_action(s, q.members[m], fight, goal);
   out = ScriptOption{script, fight, goal, static_cast<std::uint8_t>(1u << sc)};
   return true;
 }

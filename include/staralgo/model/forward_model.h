@@ -104,6 +104,15 @@ class ForwardModel {
   bool terminal(const GameState& s) const noexcept;
   /// The player who decides now, or kNone when no group is ready (call advance()).
   Player to_move(const GameState& s) const noexcept;
+  /// What group `g` faces in its region: the test legal_actions() starts from.
+  struct Contact {
+    bool enemy_here = false;  ///< an exposed enemy group is there
+    bool can_hit = false;     ///< g can hurt one of them
+    bool threatened = false;  ///< one of them that is not leaving can hurt g
+    /// In contact: the group must fight (Attack) or leave (Retreat).
+    bool fighting() const noexcept { return enemy_here && (can_hit || threatened); }
+  };
+  Contact contact(const GameState& s, int g) const noexcept;
   /// Legal actions of group `g` (ready or not) into `out` (kMaxActionsPerGroup); returns count >= 1.
   int legal_actions(const GameState& s, int g, Action* out) const noexcept;
   /// Issues new orders to some of `p`'s ready groups and sets the end frames (Attack lengths from

@@ -86,6 +86,11 @@ class ScriptPortfolio {
   /// with nothing to raid) or is not enabled.
   bool option_for(const GameState& s, const Squad& q, Script script, ScriptOption& out, Action* actions) const noexcept;
 
+  /// The concrete action group `g` takes under an option (fight, goal): what options() picks
+  /// from its legal actions (in contact Attack or Retreat, else Idle at the goal or the move
+  /// nearest it), computed directly.
+  Action member_action(const GameState& s, int g, bool fight, RegionId goal) const noexcept;
+
   /// Lanchester-square strength ratio of `ours` against `theirs` (> 1: ours should win); the
   /// groups are given by index. +inf when theirs cannot fight back, 0 when ours cannot hurt.
   double strength_ratio(const GameState& s, const std::int16_t* ours, int n_ours, const std::int16_t* theirs,
