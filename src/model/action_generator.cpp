@@ -1,5 +1,7 @@
 #include "staralgo/model/action_generator.h"
 
+#include "staralgo/core/scratch.h"
+
 namespace staralgo::model {
 
 std::uint64_t ChoiceSet::joint_count() const noexcept {
@@ -64,14 +66,14 @@ void sample_uniform(const ChoiceSet& c, Rng& rng, JointAction& out) noexcept {
 }
 
 void apply_joint(const ForwardModel& m, GameState& s, const ChoiceSet& c, const JointAction& j) noexcept {
-  GroupAction acts[kMaxGroups];
+  Scratch<GroupAction, kMaxGroups> acts;
   int n = 0;
   for (int i = 0; i < c.n; ++i) acts[n++] = {c.choice[i].group, c.choice[i].actions[j.pick[i]]};
   for (int f = 0; f < c.n_followers; ++f) {
     const GroupChoice& leader = c.choice[c.follows[f]];
     acts[n++] = {c.follower[f], leader.actions[j.pick[c.follows[f]]]};
   }
-  m.apply(s, c.player, {acts, static_cast<std::size_t>(n)});
+  m.apply(s, c.player, {acts.data(), static_cast<std::size_t>(n)});
 }
 
 }  // namespace staralgo::model

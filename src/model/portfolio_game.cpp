@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "staralgo/core/error.h"
+#include "staralgo/core/scratch.h"
 
 namespace staralgo::model {
 
@@ -90,7 +91,7 @@ void PortfolioGame::most_probable(const State& s, const Moves& m, Move& out) con
 
 void PortfolioGame::apply(State& s, const Moves& m, const Move& mv) const noexcept {
   if (m.n == 0 || mv.pick >= m.n) return;
-  GroupAction acts[kMaxGroups];
+  Scratch<GroupAction, kMaxGroups> acts;
   const int n = m.squad.n;
   // The script a squad remembers: its own when this option stands for it, else the option's.
   const Script current = n > 0 ? static_cast<Script>(s.group(m.squad.members[0]).script) : Script::kNone;
@@ -101,7 +102,7 @@ void PortfolioGame::apply(State& s, const Moves& m, const Move& mv) const noexce
     s.group(m.squad.members[k]).script = static_cast<std::uint8_t>(keep);
   }
   const Player first = s.first_mover();
-  model().apply(s, m.player, {acts, static_cast<std::size_t>(n)});
+  model().apply(s, m.player, {acts.data(), static_cast<std::size_t>(n)});
   // One squad at a time: the mover keeps the move while it has ready groups; the first mover
   // flips (in ForwardModel::apply) only with its last squad.
   if (s.has_ready(m.player)) s.set_first_mover(first);

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "staralgo/core/error.h"
+#include "staralgo/core/scratch.h"
 
 namespace staralgo::model {
 
@@ -256,41 +257,37 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
   return kNoRegion;
 }
 
-Action ScriptPortfolio::action_for(const Group& g, const Action* legal, int n_legal, bool fight, RegionId goal) const noexcept {
-  bool contact = false;
-  for (int a = 0; a < n_legal; ++a) contact |= legal[a].order == Order::kAttack || legal[a].order == Order::kRetreat;
-  if (contact) {
-    const Order want = fight ? Order::kAttack : Order::kRetreat;
-    for (int a = 0; a < n_legal; ++a)
-      if (legal[a].order == want) return legal[a];
-    return legal[0];
-  }
-  Action idle = legal[0];
-  for (int a = 0; a < n_legal; ++a)
-    if (legal[a].order == Order::kIdle) idle = legal[a];
-  if (goal == kNoRegion || goal == g.region) return idle;
-  const Action* best = nullptr;
-  float best_d = distance(g.is_flyer(), g.region, goal);
-  for (int a = 0; a < n_legal; ++a) {
-    if (legal[a].order != Order::kMove) continue;
-    const float d = distance(g.is_flyer(), legal[a].target, goal);
-    if (d < best_d) best_d = d, best = &legal[a];
-  }
-  return best ? *best : idle;
-}
+// What member_action reads of a group that does not depend on the option: asked once per
+// member however many options are evaluated.
+struct ScriptPortfolio::MemberFacts {
+  ForwardModel::Contact contact;
+  bool contact_known = false;
+  bool retreat_known = false;
+  RegionId retreat = kNoRegion;  ///< a reachable retreat target, or kNoRegion
+};
 
 Action ScriptPortfolio::member_action(const GameState& s, int gi, bool fight, RegionId goal) const noexcept {
+  MemberFacts facts;
+  return member_action(s, gi, fight, goal, facts);
+}
+
+Action ScriptPortfolio::member_action(const GameState& s, int gi, bool fight, RegionId goal, MemberFacts& facts) const noexcept {
   // action_for(legal_actions(...)) without building the list: the retreat target (a quadratic
   // scan) is looked up only when the answer can be a retreat. A test holds the two equal.
   const ForwardModel& fm = *model_;
   const Group& g = s.group(gi);
   if (g.is_building()) return {Order::kNothing, g.region};
-  const ForwardModel::Contact c = fm.contact(s, gi);
+  if (!facts.contact_known) facts.contact = fm.contact(s, gi), facts.contact_known = true;
+  const ForwardModel::Contact& c = facts.contact;
   if (c.fighting()) {
     if (fight && c.can_hit) return {Order::kAttack, g.region};
     if (fm.params().allow_retreat || !c.can_hit) {
-      const RegionId r = fm.retreat_target(s, gi);
-      if (r != kNoRegion && fm.travel_frames(g, r) < kFrameNever) return {Order::kRetreat, r};
+      if (!facts.retreat_known) {
+        const RegionId r = fm.retreat_target(s, gi);
+        facts.retreat = r != kNoRegion && fm.travel_frames(g, r) < kFrameNever ? r : kNoRegion;
+        facts.retreat_known = true;
+      }
+      if (facts.retreat != kNoRegion) return {Order::kRetreat, facts.retreat};
     }
     if (c.can_hit) return {Order::kAttack, g.region};
   }
@@ -325,11 +322,8 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
   if (q.n == 0) return 0;
   Situation sit;
   situation(s, q.player, sit);
-  // Legal actions of the first members, kept for every option (the rest are recomputed).
-  constexpr int kKept = 16;
-  Action legal[kKept][kMaxActionsPerGroup];
-  int n_legal[kKept];
-  for (int m = 0; m < q.n && m < kKept; ++m) n_legal[m] = model_->legal_actions(s, q.members[m], legal[m]);
+  Scratch<MemberFacts, kMaxGroups> facts;
+  for (int m = 0; m < q.n; ++m) facts[m] = MemberFacts{};
   int n = 0;
   for (int sc = 1; sc < kScriptCount; ++sc) {
     if (!(params_.enabled & (1u << sc))) continue;
@@ -337,15 +331,7 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
     const RegionId goal = goal_of(static_cast<Script>(sc), s, q, sit, fight);
     if (goal == kNoRegion) continue;
     Action* mine = actions + n * q.n;
-    for (int m = 0; m < q.n; ++m) {
-      if (m < kKept) {
-        mine[m] = action_for(s.group(q.members[m]), legal[m], n_legal[m], fight, goal);
-      } else {
-        Action buf[kMaxActionsPerGroup];
-        const int k = model_->legal_actions(s, q.members[m], buf);
-        mine[m] = action_for(s.group(q.members[m]), buf, k, fight, goal);
-      }
-    }
+    for (int m = 0; m < q.n; ++m) mine[m] = member_action(s, q.members[m], fight, goal, facts[m]);
     // The same actions as an earlier option: that option stands for this script too.
     int same = -1;
     for (int o = 0; o < n && same < 0; ++o) {

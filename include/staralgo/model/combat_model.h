@@ -72,6 +72,16 @@ struct CombatInput {
   /// when added (add()), so a fight costs what it holds, not 6 KB of zeroing per input (the
   /// forward model builds one per advance).
   CombatInput() noexcept {}
+  /// Copies only the entries in use.
+  CombatInput(const CombatInput& o) noexcept { *this = o; }
+  CombatInput& operator=(const CombatInput& o) noexcept {
+    if (this == &o) return *this;
+    n = o.n;
+    table = o.table;
+    for (int s = 0; s < 2; ++s)
+      for (int k = 0; k < n[s]; ++k) side[s][k] = o.side[s][k];
+    return *this;
+  }
   union {
     std::array<std::array<Combatant, kMaxGroups>, 2> side;
   };

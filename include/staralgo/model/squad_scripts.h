@@ -98,9 +98,10 @@ class ScriptPortfolio {
 
  private:
   struct Situation;
+  struct MemberFacts;
+  Action member_action(const GameState& s, int g, bool fight, RegionId goal, MemberFacts& facts) const noexcept;
   void situation(const GameState& s, Player p, Situation& out) const noexcept;
   float distance(bool flyer, RegionId a, RegionId b) const noexcept;
-  Action action_for(const Group& g, const Action* legal, int n_legal, bool fight, RegionId goal) const noexcept;
   RegionId goal_of(Script sc, const GameState& s, const Squad& q, const Situation& sit, bool& fight) const noexcept;
   double ratio_at(const GameState& s, const Squad& q, RegionId r) const noexcept;
 
