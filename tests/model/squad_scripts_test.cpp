@@ -92,6 +92,79 @@ TEST(SquadScripts, InContactASquadCanOnlyFightOrLeave) {
   EXPECT_EQ(acts[1].order, Order::kRetreat);
 }
 
+// What a member does under an option, the long way: its legal actions, then the one that serves
+// the option (the definition member_action must keep).
+Action reference_action(const ForwardModel& fm, const GameState& s, int gi, bool fight, RegionId goal) {
+  Action legal[kMaxActionsPerGroup];
+  const int n = fm.legal_actions(s, gi, legal);
+  bool contact = false;
+  for (int a = 0; a < n; ++a) contact |= legal[a].order == Order::kAttack || legal[a].order == Order::kRetreat;
+  if (contact) {
+    const Order want = fight ? Order::kAttack : Order::kRetreat;
+    for (int a = 0; a < n; ++a)
+      if (legal[a].order == want) return legal[a];
+    return legal[0];
+  }
+  Action idle = legal[0];
+  for (int a = 0; a < n; ++a)
+    if (legal[a].order == Order::kIdle) idle = legal[a];
+  const Group& g = s.group(gi);
+  if (goal == kNoRegion || goal == g.region) return idle;
+  auto dist = [&](RegionId a, RegionId b) { return g.is_flyer() ? fm.graph().air_distance(a, b) : fm.graph().ground_distance(a, b); };
+  const Action* best = nullptr;
+  float best_d = dist(g.region, goal);
+  for (int a = 0; a < n; ++a) {
+    if (legal[a].order != Order::kMove) continue;
+    const float d = dist(legal[a].target, goal);
+    if (d < best_d) best_d = d, best = &legal[a];
+  }
+  return best ? *best : idle;
+}
+
+TEST(SquadScripts, MemberActionIsTheLegalActionThatServesTheOption) {
+  // Random crowded states (fights, groups leaving, flyers, buildings), both retreat rules: the
+  // direct computation must pick what the legal-action list would.
+  const char* types[] = {"Terran_Marine", "Terran_Siege_Tank_Tank_Mode", "Terran_Wraith", "Terran_Bunker", "Zerg_Zergling",
+                         "Zerg_Mutalisk", "Zerg_Hatchery", "Protoss_Dragoon", "Zerg_Overlord", "Protoss_Zealot"};
+  int checked = 0, in_contact = 0, retreats = 0;
+  for (const bool allow_retreat : {true, false}) {
+    ModelParams mp;
+    mp.allow_retreat = allow_retreat;
+    ModelFixture f(mp);
+    ScriptPortfolio p(*f.fm);
+    Rng rng(11);
+    for (int trial = 0; trial < 200; ++trial) {
+      GameState s;
+      s.set_frame(1000);
+      const int groups = 2 + static_cast<int>(rng.below(14));
+      for (int k = 0; k < groups; ++k)
+        f.add(s, k % 2 ? Player::kMin : Player::kMax, types[rng.below(10)], 1 + static_cast<int>(rng.below(8)),
+              static_cast<RegionId>(rng.below(6)));
+      f.fm->normalize_root(s);
+      for (Group& g : s.groups())  // some groups are on their way out, some just left
+        if (!g.is_building() && rng.below(4) == 0) {
+          g.order = Order::kMove;
+          g.target = static_cast<RegionId>(rng.below(f.graph.size()));
+          g.start = s.frame() - static_cast<Frame>(rng.below(100));
+          g.end = s.frame() + 50;
+        }
+      for (int gi = 0; gi < s.size(); ++gi)
+        for (const bool fight : {true, false})
+          for (const RegionId goal : {kNoRegion, s.group(gi).region, static_cast<RegionId>(rng.below(f.graph.size()))}) {
+            const Action want = reference_action(*f.fm, s, gi, fight, goal);
+            const Action got = p.member_action(s, gi, fight, goal);
+            ASSERT_EQ(got, want) << "trial " << trial << " group " << gi << " fight " << fight << " goal " << goal;
+            ++checked;
+            in_contact += want.order == Order::kAttack || want.order == Order::kRetreat;
+            retreats += want.order == Order::kRetreat;
+          }
+    }
+  }
+  EXPECT_GT(checked, 5000);
+  EXPECT_GT(in_contact, 500);  // the contact rules were exercised, not only the moves
+  EXPECT_GT(retreats, 100);
+}
+
 TEST(SquadScripts, StrengthRatioFavoursTheLargerArmy) {
   ModelFixture f;
   ScriptPortfolio p(*f.fm);
