@@ -25,6 +25,7 @@ struct MatchOptions {
   std::string map, a = "mctscd", b = "attack-nearest", world_combat, log, trace;
   int games = 10, threads = 0, jobs = 1, interval = 24;
   double budget_ms = 5, budget_b_ms = -1, combat_noise = 0, travel_noise = 0;
+  planner::SprtParams sprt;
   std::uint64_t iterations = 0;
   long long iterations_b = -1;
   long long seed = 1;
@@ -76,6 +77,7 @@ planner::MatchConfig match_config(const MatchOptions& o) {
   cfg.observe_orders = !o.no_orders;
   cfg.observe_production = !o.no_production;
   cfg.world.convoy = !o.no_convoy;
+  cfg.sprt = o.sprt;
   return cfg;
 }
 
@@ -126,6 +128,13 @@ void print_result(const MatchOptions& o, const planner::MatchResult& r) {
     j["score_a"] = r.score_a;
     j["ci95"] = {r.ci95_low, r.ci95_high};
     j["elo"] = r.elo;
+    j["elo_ci95"] = {r.elo_low, r.elo_high};
+    j["pairs"] = {{"pairs", r.paired.pairs},
+                  {"counts", r.paired.counts},
+                  {"score", r.paired.mean},
+                  {"ci95", {r.paired.ci95.low, r.paired.ci95.high}}};
+    j["sprt"] = {{"elo0", o.sprt.elo0}, {"elo1", o.sprt.elo1},   {"alpha", o.sprt.alpha}, {"beta", o.sprt.beta},
+                 {"llr", r.sprt.llr},   {"lower", r.sprt.lower}, {"upper", r.sprt.upper}, {"verdict", r.sprt.verdict}};
     j["decisions"] = decisions;
     j["a_iterations_per_call"] = a_per_call;
     j["b_iterations_per_call"] = b_per_call;
@@ -136,8 +145,16 @@ void print_result(const MatchOptions& o, const planner::MatchResult& r) {
   }
   fmt::print("A = {}  vs  B = {}: {} games, budget {} ms{}\n", o.a, o.b, r.games, o.budget_ms,
              o.iterations ? fmt::format(", {} iterations", o.iterations) : "");
-  fmt::print("A wins {}, B wins {}, draws {}; score A {:.3f} (95% CI {:.3f}..{:.3f}), Elo {:+.0f}\n", r.a_wins, r.b_wins, r.draws,
-             r.score_a, r.ci95_low, r.ci95_high, r.elo);
+  fmt::print("A wins {}, B wins {}, draws {}; score A {:.3f} (Wilson 95% {:.3f}..{:.3f}), Elo {:+.0f} ({:+.0f}..{:+.0f})\n", r.a_wins,
+             r.b_wins, r.draws, r.score_a, r.ci95_low, r.ci95_high, r.elo, r.elo_low, r.elo_high);
+  const auto& p = r.paired;
+  fmt::print("side-swapped pairs: {} (scoring 0/0.5/1/1.5/2: {}/{}/{}/{}/{}), pair score {:.3f} (95% {:.3f}..{:.3f})\n", p.pairs,
+             p.counts[0], p.counts[1], p.counts[2], p.counts[3], p.counts[4], p.mean, p.ci95.low, p.ci95.high);
+  fmt::print("SPRT Elo {:+g} vs {:+g} (alpha {:g}, beta {:g}): LLR {:.2f} in [{:.2f}, {:.2f}]: {}\n", o.sprt.elo1, o.sprt.elo0, o.sprt.alpha,
+             o.sprt.beta, r.sprt.llr, r.sprt.lower, r.sprt.upper,
+             r.sprt.verdict == "H1"   ? fmt::format("A is stronger by about {:+g} or more (H1)", o.sprt.elo1)
+             : r.sprt.verdict == "H0" ? fmt::format("A is not stronger by {:+g} (H0)", o.sprt.elo1)
+                                      : std::string("undecided, more games needed"));
   fmt::print("per call: A {:.0f} iterations (slowest {} us), B {:.0f} iterations (slowest {} us)\n", a_per_call, a_max, b_per_call, b_max);
 }
 
@@ -193,6 +210,10 @@ Command register_match(CLI::App& app) {
   sub->add_flag("--no-orders", o->no_orders, "Snapshots without the orders under way (every squad looks idle)");
   sub->add_flag("--no-production", o->no_production, "Snapshots without the production schedules");
   sub->add_flag("--no-convoy", o->no_convoy, "The world moves each group at its own speed (no convoys)");
+  sub->add_option("--sprt-elo0", o->sprt.elo0, "SPRT null hypothesis: A - B is this many Elo")->capture_default_str();
+  sub->add_option("--sprt-elo1", o->sprt.elo1, "SPRT alternative: A - B is this many Elo")->capture_default_str();
+  sub->add_option("--sprt-alpha", o->sprt.alpha, "SPRT: chance of accepting elo1 when elo0 holds")->capture_default_str();
+  sub->add_option("--sprt-beta", o->sprt.beta, "SPRT: chance of accepting elo0 when elo1 holds")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress line");
   sub->add_flag("--json", o->json, "Print JSON");
   return {sub, [o] { return run_match(*o); }};

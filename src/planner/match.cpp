@@ -29,6 +29,7 @@ void MatchConfig::validate() const {
   if (!(combat_noise >= 0 && combat_noise < 1)) bad("combat_noise", combat_noise, "must be in [0, 1)");
   if (!(travel_noise >= 0 && travel_noise < 1)) bad("travel_noise", travel_noise, "must be in [0, 1)");
   if (!(draw_margin >= 0 && draw_margin < 1)) bad("draw_margin", draw_margin, "must be in [0, 1)");
+  sprt.validate();
   world.validate();
 }
 
@@ -292,23 +293,24 @@ GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, 
   return game.play(pa, pb, a_side);
 }
 
-void summarize(MatchResult& r) {
+void summarize(MatchResult& r, const SprtParams& sprt_params) {
   r.games = static_cast<int>(r.records.size());
   r.a_wins = r.b_wins = r.draws = 0;
   for (const GameRecord& g : r.records) (g.winner == 0 ? r.a_wins : g.winner == 1 ? r.b_wins : r.draws)++;
   if (r.games == 0) return;
-  const double n = r.games;
-  r.score_a = (r.a_wins + 0.5 * r.draws) / n;
-  double var = 0;
-  for (const GameRecord& g : r.records) {
-    const double x = g.winner == 0 ? 1.0 : g.winner == 1 ? 0.0 : 0.5;
-    var += (x - r.score_a) * (x - r.score_a);
-  }
-  const double se = r.games > 1 ? std::sqrt(var / (n - 1) / n) : 0.5;
-  r.ci95_low = std::max(0.0, r.score_a - 1.96 * se);
-  r.ci95_high = std::min(1.0, r.score_a + 1.96 * se);
-  const double s = std::clamp(r.score_a, 1e-3, 1 - 1e-3);
-  r.elo = std::clamp(-400.0 * std::log10(1.0 / s - 1.0), -800.0, 800.0);
+  const double points = r.a_wins + 0.5 * r.draws;
+  r.score_a = points / r.games;
+  const Interval ci = wilson_interval(points, r.games);
+  r.ci95_low = ci.low;
+  r.ci95_high = ci.high;
+  r.elo = elo_from_score(r.score_a);
+  r.elo_low = elo_from_score(ci.low);
+  r.elo_high = elo_from_score(ci.high);
+  std::vector<double> scores;
+  scores.reserve(r.records.size());
+  for (const GameRecord& g : r.records) scores.push_back(g.winner == 0 ? 1.0 : g.winner == 1 ? 0.0 : 0.5);
+  r.paired = paired_score(scores);
+  r.sprt = sprt(r.paired, sprt_params);
 }
 
 MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const PlannerConfig& b, const MatchConfig& config) {
@@ -369,14 +371,14 @@ MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const Plan
       for (std::size_t k = 0; k < records.size(); ++k)
         if (done[k]) partial.records.push_back(records[k]);
     }
-    summarize(partial);
+    summarize(partial, config.sprt);
     if (plan.progress) plan.progress(partial, plan.games);
   }
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
   MatchResult r;
   r.records = std::move(records);
-  summarize(r);
+  summarize(r, config.sprt);
   return r;
 }
 

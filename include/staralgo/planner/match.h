@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "staralgo/planner/match_stats.h"
 #include "staralgo/planner/planner.h"
 #include "staralgo/planner/scenario.h"
 
@@ -41,6 +42,8 @@ struct MatchConfig {
   /// Snapshots carry both sides' production schedules (fog-free), so the searches play the
   /// reinforcements into their futures.
   bool observe_production = true;
+  /// The sequential test the summary reports (match_stats.h); it never stops a match early.
+  SprtParams sprt;
   void validate() const;            ///< throws InvalidArgument naming the bad field
 };
 
@@ -64,8 +67,11 @@ struct GameRecord {
 struct MatchResult {
   int games = 0, a_wins = 0, b_wins = 0, draws = 0;
   double score_a = 0;               ///< (wins + draws / 2) / games
-  double ci95_low = 0, ci95_high = 0;  ///< normal approximation on per-game scores
+  double ci95_low = 0, ci95_high = 0;  ///< Wilson score interval of score_a
   double elo = 0;                   ///< Elo difference of A over B (clamped at +-800)
+  double elo_low = 0, elo_high = 0; ///< the Elo of the Wilson interval's ends
+  PairedScore paired;               ///< over the side-swapped pairs (game 2k, 2k + 1)
+  SprtResult sprt;                  ///< MatchConfig::sprt's test over the pairs
   std::vector<GameRecord> records;
 };
 
@@ -87,7 +93,8 @@ struct MatchPlan {
 /// side i % 2 (so every seed is played from both sides).
 MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const PlannerConfig& b, const MatchConfig& config);
 
-/// Score, confidence interval and Elo of a result's records (fills the summary fields).
-void summarize(MatchResult& r);
+/// Score, intervals, Elo and the sequential test of a result's records (fills the summary
+/// fields; records in game order, so that games 2k and 2k + 1 are a pair).
+void summarize(MatchResult& r, const SprtParams& sprt = {});
 
 }  // namespace staralgo::planner
