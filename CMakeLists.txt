@@ -16,6 +16,8 @@ option(STARALGO_PIC "Build position-independent code" ON)
 # fmt as a header-only library: no libfmt.so to ship beside a bot (a Windows DLL, a JNA library).
 option(STARALGO_FMT_HEADER_ONLY "Use fmt header-only (fmt::fmt-header-only) instead of the shared libfmt" OFF)
 option(STARALGO_INSTALL "Generate install rules (headers, libraries, CMake package, pkg-config, data)" ${PROJECT_IS_TOP_LEVEL})
+# The Python module (pybind11, Debian's pybind11-dev and python3-dev): on when both are found.
+option(STARALGO_BUILD_PYTHON "Build the Python module 'staralgo' when pybind11 and Python 3 are found" ${PROJECT_IS_TOP_LEVEL})
 set(STARALGO_PGO "" CACHE STRING "PGO mode: '' (off), 'generate' or 'use'")
 set(STARALGO_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-data" CACHE PATH "Where PGO profiles are written/read")
 
@@ -58,6 +60,27 @@ add_custom_target(staralgo_check_layers ALL
   VERBATIM)
 
 add_subdirectory(src)
+
+if(STARALGO_BUILD_PYTHON)
+  if(NOT STARALGO_PIC)
+    message(STATUS "staralgo: Python module off (it needs STARALGO_PIC=ON)")
+  else()
+    # Debian's python3 (the one python3-pytest and the README's commands use), not whichever
+    # python3 comes first on PATH; -DPython_EXECUTABLE=... picks another.
+    if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+      set(Python_EXECUTABLE /usr/bin/python3)
+    endif()
+    find_package(Python COMPONENTS Interpreter Development.Module)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG QUIET)
+    if(Python_FOUND AND pybind11_FOUND)
+      set(STARALGO_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+      add_subdirectory(src/python)
+    else()
+      message(STATUS "staralgo: Python module off (needs pybind11-dev and python3-dev: scripts/setup.sh installs them)")
+    endif()
+  endif()
+endif()
 
 if(STARALGO_INSTALL)
   include(StaralgoInstall)

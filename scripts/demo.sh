@@ -6,4 +6,9 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target staralgo
+# The Python module (docs/python.md), registered with Debian's python3 so that
+# `python3 -c "import staralgo"` works from anywhere.
+if cmake --build --preset release --target staralgo_python >/dev/null 2>&1; then
+  bash scripts/register_python.sh build/release/python
+fi
 exec ./build/release/src/cli/staralgo plan --scenario data/scenarios/fightingspirit-mid.json --budget-ms 50 "$@"

@@ -3,7 +3,8 @@
 # (or sudo) on Debian 12.
 set -euo pipefail
 PKGS=(build-essential cmake libtbb-dev libmimalloc-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-      libgtest-dev libgmock-dev libbenchmark-dev pkg-config python3-jsonschema)
+      libgtest-dev libgmock-dev libbenchmark-dev pkg-config python3-jsonschema
+      pybind11-dev python3-dev python3-pytest)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

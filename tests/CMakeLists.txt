@@ -92,3 +92,16 @@ if(STARALGO_INSTALL)
     set_tests_properties(package.${kind} PROPERTIES LABELS package TIMEOUT 900 PASS_REGULAR_EXPRESSION "squad 1: ")
   endforeach()
 endif()
+
+# The Python module with Debian's pytest (tests/python), this build's module first on the path.
+if(TARGET staralgo_python)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE staralgo_no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(staralgo_no_pytest)
+    message(STATUS "staralgo: python tests off (no pytest for ${Python_EXECUTABLE}; apt-get install python3-pytest)")
+  else()
+    add_test(NAME python.pytest
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.pytest PROPERTIES LABELS "unit;python" TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${STARALGO_PYTHON_DIR};STARALGO_DATA=${PROJECT_SOURCE_DIR}/data;PYTHONDONTWRITEBYTECODE=1")
+  endif()
+endif()
