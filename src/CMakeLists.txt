@@ -82,7 +82,8 @@ add_library(staralgo_planner STATIC
   planner/planner.cpp
   planner/scenario.cpp
   planner/match.cpp
-  planner/match_stats.cpp)
+  planner/match_stats.cpp
+  planner/pictures.cpp)
 add_library(staralgo::planner ALIAS staralgo_planner)
 target_include_directories(staralgo_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/planner)
 # The planner includes search (engines, stats), sched (executors) and model; not mapping (a bot or

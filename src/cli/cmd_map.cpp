@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "json_output.h"
 #include "staralgo/core/error.h"
+#include "staralgo/core/file_io.h"
 #include "staralgo/mapping/map_analyzer.h"
 
 namespace staralgo::cli {
@@ -18,18 +19,12 @@ struct MapOptions {
   mapping::AnalyzerParams params;
 };
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw Error(fmt::format("{}: cannot write file", path));
-  f << text;
-}
-
 int run_analyze(const MapOptions& o) {
   const mapping::WalkGrid grid = mapping::load_map(o.file);
   const mapping::MapAnalysis a = mapping::analyze(grid, o.params);
   const model::RegionGraph& g = a.graph;
   if (!o.out.empty()) g.save(o.out);
-  if (!o.svg.empty()) write_file(o.svg, mapping::render_svg(grid, a));
+  if (!o.svg.empty()) write_text_file(o.svg, mapping::render_svg(grid, a));
   int starts = 0, bases = 0;
   for (const auto& r : g.regions())
     for (const auto& b : r.bases) (b.is_start ? starts : bases)++;

@@ -4,6 +4,12 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#if defined(_WIN32)
+#include <io.h>
+#else
+#include <unistd.h>
+#endif
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -14,6 +20,8 @@
 #include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/core/clock.h"
 #include "staralgo/core/error.h"
+#include "staralgo/planner/pictures.h"
+#include "staralgo/core/file_io.h"
 #include "staralgo/planner/match.h"
 
 namespace staralgo::cli {
@@ -22,7 +30,7 @@ namespace {
 
 struct MatchOptions {
   std::vector<std::string> scenarios;
-  std::string map, a = "mctscd", b = "attack-nearest", world_combat, log, trace;
+  std::string map, a = "mctscd", b = "attack-nearest", world_combat, log, trace, svg;
   int games = 10, threads = 0, jobs = 1, interval = 24;
   double budget_ms = 5, budget_b_ms = -1, combat_noise = 0, travel_noise = 0;
   planner::SprtParams sprt;
@@ -74,6 +82,7 @@ planner::MatchConfig match_config(const MatchOptions& o) {
   cfg.seed = static_cast<std::uint64_t>(o.seed);
   if (!o.world_combat.empty()) cfg.world.combat = parse_combat(o.world_combat);
   cfg.trace = !o.trace.empty();
+  cfg.timeline = !o.svg.empty();
   cfg.observe_orders = !o.no_orders;
   cfg.observe_production = !o.no_production;
   cfg.world.convoy = !o.no_convoy;
@@ -91,7 +100,9 @@ void write_log(const std::string& path, const planner::MatchResult& r) {
                                 {"frames", g.frames},  {"by_limit", g.by_limit},   {"balance_a", g.balance_a},
                                 {"decisions", g.decisions}, {"a_iterations", g.a_iterations}, {"b_iterations", g.b_iterations},
                                 {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us},
-                                {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us}};
+                                {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us},
+                                {"latency_edges_ms", planner::kLatencyEdgesMs},
+                                {"a_latency", g.latency[0]}, {"b_latency", g.latency[1]}};
     f << j.dump() << "\n";
   }
 }
@@ -103,6 +114,17 @@ void write_trace(const std::string& path, const planner::MatchResult& r) {
     f << "# game " << i << " (" << r.records[i].scenario << ", A on side " << r.records[i].a_side << ")\n";
     for (const auto& line : r.records[i].trace) f << line << "\n";
   }
+}
+
+// DIR/match.svg (the running score) and DIR/game-NNN.svg per game (timeline and last frame).
+void write_pictures(const std::string& dir, const MatchOptions& o, const Loaded& loaded, const planner::MatchResult& r) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(fmt::format("{}: cannot create the picture folder ({})", dir, ec.message()));
+  write_text_file(dir + "/match.svg", planner::render_match_svg(r, o.a, o.b));
+  const std::size_t n = loaded.plan.scenarios.size();
+  for (std::size_t i = 0; i < r.records.size(); ++i)
+    write_text_file(fmt::format("{}/game-{:03}.svg", dir, i), planner::render_game_svg(*loaded.plan.graphs[(i / 2) % n], r.records[i], o.a, o.b));
 }
 
 void print_result(const MatchOptions& o, const planner::MatchResult& r) {
@@ -168,7 +190,13 @@ int run_match(const MatchOptions& o) {
   const planner::MatchConfig cfg = match_config(o);
   const std::int64_t t0 = now_ns();
   loaded.plan.progress = [&](const planner::MatchResult& r, int total) {
-    if (o.quiet) return;
+    // A progress line only for a person watching: not when stderr is a file or a CI log.
+#if defined(_WIN32)
+    const bool terminal = _isatty(_fileno(stderr)) != 0;
+#else
+    const bool terminal = ::isatty(::fileno(stderr)) != 0;
+#endif
+    if (o.quiet || !terminal) return;
     const double elapsed = (now_ns() - t0) / 1e9;
     const double left = r.games ? elapsed / r.games * (total - r.games) : 0;
     std::fprintf(stderr, "\rmatch: %d/%d games  A %d  B %d  draws %d  score %.3f  elapsed %.0f s  left ~%.0f s   ", r.games, total,
@@ -179,6 +207,7 @@ int run_match(const MatchOptions& o) {
   const planner::MatchResult r = planner::play_match(loaded.plan, a, b, cfg);
   if (!o.log.empty()) write_log(o.log, r);
   if (!o.trace.empty()) write_trace(o.trace, r);
+  if (!o.svg.empty()) write_pictures(o.svg, o, loaded, r);
   print_result(o, r);
   return 0;
 }
@@ -207,6 +236,7 @@ Command register_match(CLI::App& app) {
   sub->add_option("--travel-noise", o->travel_noise, "Travel time noise x: durations scaled by 1+U(-x,x)");
   sub->add_option("--log", o->log, "Write one JSON line per game here");
   sub->add_option("--trace", o->trace, "Write every decision of every game here (text)");
+  sub->add_option("--svg", o->svg, "Write pictures into this folder: match.svg (the score) and game-NNN.svg (each game)");
   sub->add_flag("--no-orders", o->no_orders, "Snapshots without the orders under way (every squad looks idle)");
   sub->add_flag("--no-production", o->no_production, "Snapshots without the production schedules");
   sub->add_flag("--no-convoy", o->no_convoy, "The world moves each group at its own speed (no convoys)");
@@ -214,7 +244,7 @@ Command register_match(CLI::App& app) {
   sub->add_option("--sprt-elo1", o->sprt.elo1, "SPRT alternative: A - B is this many Elo")->capture_default_str();
   sub->add_option("--sprt-alpha", o->sprt.alpha, "SPRT: chance of accepting elo1 when elo0 holds")->capture_default_str();
   sub->add_option("--sprt-beta", o->sprt.beta, "SPRT: chance of accepting elo0 when elo1 holds")->capture_default_str();
-  sub->add_flag("--quiet", o->quiet, "No progress line");
+  sub->add_flag("--quiet", o->quiet, "No progress line (there is none when stderr is not a terminal)");
   sub->add_flag("--json", o->json, "Print JSON");
   return {sub, [o] { return run_match(*o); }};
 }

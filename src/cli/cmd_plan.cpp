@@ -1,5 +1,5 @@
 // `staralgo plan --scenario S.json [--map FILE] --algo SPEC --budget-ms N [--iterations N]
-//  [--threads T] [--parallel root|tree] [--seed S] [--side 0|1] [--json]`: one planning call
+//  [--threads T] [--parallel root|tree] [--seed S] [--side 0|1] [--svg FILE] [--json]`: one planning call
 // through the public Planner API, printed as one order per squad plus the search statistics.
 #include <fmt/format.h>
 
@@ -10,7 +10,9 @@
 #include "map_source.h"
 #include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/core/error.h"
+#include "staralgo/core/file_io.h"
 #include "staralgo/model/unit_catalog.h"
+#include "staralgo/planner/pictures.h"
 #include "staralgo/planner/planner.h"
 
 namespace staralgo::cli {
@@ -18,7 +20,7 @@ namespace staralgo::cli {
 namespace {
 
 struct PlanOptions {
-  std::string map, scenario, algo = "mctscd", parallel;
+  std::string map, scenario, algo = "mctscd", parallel, svg;
   double budget_ms = 10;
   std::uint64_t iterations = 0;
   int threads = 0;
@@ -54,6 +56,7 @@ int run_plan(const PlanOptions& o) {
   budget.iterations = o.iterations;
   const planner::Plan plan = p.plan(snap, budget);
   const auto& st = plan.stats;
+  if (!o.svg.empty()) write_text_file(o.svg, planner::render_plan_svg(map.graph, snap, plan));
 
   if (o.json) {
     nlohmann::ordered_json j = json_header("staralgo-plan");
@@ -132,6 +135,7 @@ Command register_plan(CLI::App& app) {
   sub->add_option("--parallel", o->parallel, "MCTSCD parallel mode: root or tree");
   sub->add_option("--seed", o->seed, "Random seed");
   sub->add_option("--side", o->side, "Which scenario side plans (0 or 1)")->check(CLI::Range(0, 1));
+  sub->add_option("--svg", o->svg, "Also draw the plan on the region map into this SVG file");
   sub->add_flag("--json", o->json, "Print JSON");
   return {sub, [o] { return run_plan(*o); }};
 }

@@ -16,4 +16,12 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
+void write_text_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw Error(path + ": cannot write file");
+  out << text;
+  out.flush();
+  if (!out) throw Error(path + ": write error");
+}
+
 }  // namespace staralgo

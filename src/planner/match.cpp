@@ -70,6 +70,7 @@ class Game {
       const Frame now = w_.frame();
       produce(now);
       if (now >= next_decision) {
+        if (cfg_.timeline) rec.timeline.push_back(timeline_point(a_side));
         perturb_fights();
         for (int side = 0; side < 2; ++side) {
           const Plan plan = side_planner[side]->plan(snapshot(side), budget(side != a_side));
@@ -80,6 +81,12 @@ class Game {
           // The first call builds the planner's model and arenas: kept apart from the steady state.
           auto& mx = rec.decisions == 0 ? (is_a ? rec.a_first_us : rec.b_first_us) : (is_a ? rec.a_max_us : rec.b_max_us);
           mx = std::max(mx, plan.stats.elapsed_us);
+          if (rec.decisions > 0) {
+            const double ms = static_cast<double>(plan.stats.elapsed_us) / 1000.0;
+            int bin = 0;
+            while (bin < kLatencyBins - 1 && ms > kLatencyEdgesMs[static_cast<std::size_t>(bin)]) ++bin;
+            ++rec.latency[is_a ? 0 : 1][static_cast<std::size_t>(bin)];
+          }
         }
         ++rec.decisions;
         next_decision = now + cfg_.decision_interval;
@@ -89,6 +96,11 @@ class Game {
         for (Frame f : next_production_[side]) target = std::min(target, std::max(f, now + 1));
       wm_.advance(w_, target);
       if (w_.frame() < target) hold_ready(next_decision);
+    }
+    if (cfg_.timeline) {
+      rec.timeline.push_back(timeline_point(a_side));
+      for (const Group& g : w_.groups())
+        rec.final_groups.push_back({(g.player == player_of(a_side)) ? 0 : 1, g.type, g.count, g.region, g.is_building()});
     }
     rec.frames = w_.frame() - sc_.frame;
     const double v = model::DestroyScoreEvaluation().value(wm_, w_);
@@ -112,6 +124,21 @@ class Game {
       g.hp = std::max<HitPoints>(1, hp_from_points(static_cast<double>(u.hit_points.value_or(static_cast<float>(t.hit_points)) +
                                                                        u.shields.value_or(static_cast<float>(t.shields)))));
     if (!w_.add(g)) throw CapacityError(fmt::format("match: scenario '{}' needs more than {} groups", sc_.name, model::kMaxGroups));
+  }
+
+  TimelinePoint timeline_point(int a_side) const {
+    TimelinePoint t;
+    t.frame = w_.frame();
+    for (const Group& g : w_.groups()) {
+      const model::UnitType& ty = cat_.type(g.type);
+      t.value[g.player == player_of(a_side) ? 0 : 1] += static_cast<float>(g.count) * static_cast<float>(std::max(1, ty.destroy_score));
+    }
+    for (const Group& g : w_.groups())
+      if (wm_.in_contact(w_, g.region)) {
+        t.fighting = true;
+        break;
+      }
+    return t;
   }
 
   SearchBudget budget(bool player_b) const {

@@ -1,4 +1,5 @@
-// Reading whole text files at the API boundary (data tables, maps, graphs, scenarios).
+// Reading and writing whole text files at the API boundary (data tables, maps, graphs,
+// scenarios, pictures).
 #pragma once
 
 #include <string>
@@ -7,5 +8,7 @@ namespace staralgo {
 
 /// The whole file as bytes. Throws ParseError "<path>: cannot open file" when it cannot be read.
 std::string read_text_file(const std::string& path);
+/// Writes (replaces) the file. Throws Error "<path>: cannot write file" when it cannot.
+void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace staralgo

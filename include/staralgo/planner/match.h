@@ -13,6 +13,7 @@
 // then decided by the destroy-score balance (|balance| < draw_margin is a draw).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -36,6 +37,9 @@ struct MatchConfig {
   double draw_margin = 0.05;        ///< |destroy-score balance| below this at the limit is a draw
   std::uint64_t seed = 1;
   bool trace = false;               ///< record every decision in GameRecord::trace
+  /// Record GameRecord::timeline and final_groups (about 10 KB a game: for pictures, not for
+  /// long tournaments).
+  bool timeline = false;
   /// Snapshots carry the orders under way (own: what was ordered; enemy: fog-free movement) so
   /// planners see committed squads as committed; false: every squad looks idle (the old world).
   bool observe_orders = true;
@@ -46,6 +50,25 @@ struct MatchConfig {
   SprtParams sprt;
   void validate() const;            ///< throws InvalidArgument naming the bad field
 };
+
+/// One point of a game's timeline, taken at every decision.
+struct TimelinePoint {
+  Frame frame = 0;
+  std::array<float, 2> value{};  ///< destroy-score worth of what player A [0] and B [1] have alive
+  bool fighting = false;         ///< some region is in contact
+};
+/// A group of the world when the game ended.
+struct FinalGroup {
+  int player = 0;  ///< 0 = player A, 1 = player B
+  UnitTypeId type = 0;
+  int count = 0;
+  RegionId region = 0;
+  bool building = false;
+};
+/// Planner-call latency histogram bins: bin k counts calls of at most kLatencyEdgesMs[k] ms (and
+/// more than the previous edge); the last bin counts the rest.
+inline constexpr std::array<double, 10> kLatencyEdgesMs = {0.5, 1, 2, 4, 5, 6, 8, 12, 16, 32};
+inline constexpr int kLatencyBins = static_cast<int>(kLatencyEdgesMs.size()) + 1;
 
 struct GameRecord {
   int winner = -1;                  ///< 0 = player A, 1 = player B, -1 = draw
@@ -59,6 +82,10 @@ struct GameRecord {
   std::uint64_t a_iterations = 0, b_iterations = 0;
   std::int64_t a_max_us = 0, b_max_us = 0;      ///< slowest planner call of each side after the first
   std::int64_t a_first_us = 0, b_first_us = 0;  ///< the first call (builds the model and arenas)
+  /// Latency of every planner call after the first, per player (A [0], B [1]), in bins.
+  std::array<std::array<int, kLatencyBins>, 2> latency{};
+  std::vector<TimelinePoint> timeline;  ///< with MatchConfig::timeline: both sides' army value at every decision
+  std::vector<FinalGroup> final_groups; ///< with MatchConfig::timeline: the world at the end
   /// With MatchConfig::trace: one line per decision and side — frame, side, the world's groups
   /// (type x count @ region, order) and the orders applied.
   std::vector<std::string> trace;
