@@ -30,6 +30,7 @@
 #include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/planner/match.h"
 #include "staralgo/planner/match_stats.h"
+#include "staralgo/planner/pictures.h"
 #include "staralgo/planner/planner.h"
 #include "staralgo/planner/scenario.h"
 
@@ -494,7 +495,7 @@ class PlannerObject {
     cfg.seed = seed;
     planner_ = std::make_unique<planner::Planner>(graph, cfg);
   }
-  py::dict plan(const py::dict& snapshot, double budget_ms, std::uint64_t iterations) {
+  py::dict plan(const py::dict& snapshot, double budget_ms, std::uint64_t iterations, bool svg) {
     if (!std::isfinite(budget_ms) || budget_ms < 0 || budget_ms > 60000)
       throw InvalidArgument(fmt::format("budget_ms = {} is outside [0, 60000]", budget_ms));
     if (budget_ms == 0 && iterations == 0) throw InvalidArgument("budget_ms = 0 needs an iteration cap (iterations=)");
@@ -507,7 +508,9 @@ class PlannerObject {
       b.iterations = iterations;
       p = planner_->plan(s, b);
     }
-    return plan_dict(p);
+    py::dict d = plan_dict(p);
+    if (svg) d["svg"] = planner::render_plan_svg(planner_->graph(), s, p);
+    return d;
   }
   const planner::PlannerConfig& config() const { return planner_->config(); }
 
@@ -517,7 +520,7 @@ class PlannerObject {
 
 py::dict match(const std::vector<std::string>& scenarios, const std::string& a, const std::string& b, int games, double budget_ms,
                std::uint64_t iterations, std::uint64_t seed, int jobs, double combat_noise, double travel_noise, int interval,
-               const std::shared_ptr<RegionGraph>& graph, const planner::SprtParams& sprt_params) {
+               const std::shared_ptr<RegionGraph>& graph, const planner::SprtParams& sprt_params, bool svg) {
   if (scenarios.empty()) throw InvalidArgument("match: give at least one scenario");
   std::vector<std::shared_ptr<RegionGraph>> graphs;
   planner::MatchPlan plan;
@@ -550,6 +553,7 @@ py::dict match(const std::vector<std::string>& scenarios, const std::string& a, 
   cfg.travel_noise = travel_noise;
   cfg.decision_interval = interval;
   cfg.sprt = sprt_params;
+  cfg.timeline = svg;
   planner::MatchResult r;
   {
     py::gil_scoped_release unlocked;
@@ -572,8 +576,13 @@ py::dict match(const std::vector<std::string>& scenarios, const std::string& a, 
                        py::arg("beta") = sprt_params.beta, py::arg("llr") = r.sprt.llr, py::arg("lower") = r.sprt.lower,
                        py::arg("upper") = r.sprt.upper, py::arg("verdict") = r.sprt.verdict);
   py::list records;
-  for (std::size_t i = 0; i < r.records.size(); ++i) records.append(record_dict(r.records[i], static_cast<int>(i)));
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    py::dict rec = record_dict(r.records[i], static_cast<int>(i));
+    if (svg) rec["svg"] = planner::render_game_svg(*plan.graphs[(i / 2) % plan.graphs.size()], r.records[i], a, b);
+    records.append(rec);
+  }
   d["records"] = records;
+  if (svg) d["svg"] = planner::render_match_svg(r, a, b);
   return d;
 }
 
@@ -765,8 +774,9 @@ PYBIND11_MODULE(staralgo, m) {
   py::class_<PlannerObject>(m, "Planner", "Plans one order per squad within a budget (the bot-facing API).")
       .def(py::init<const RegionGraph&, const std::string&, int, std::uint64_t>(), py::arg("graph"), py::arg("algorithm") = "mctscd",
            py::arg("threads") = 1, py::arg("seed") = 1)
-      .def("plan", &PlannerObject::plan, py::arg("snapshot"), py::arg("budget_ms") = 5.0, py::arg("iterations") = 0,
-           "Plans for a snapshot dict (frame, squads, own_buildings, enemies, upgrades, production); returns the plan as a dict.")
+      .def("plan", &PlannerObject::plan, py::arg("snapshot"), py::arg("budget_ms") = 5.0, py::arg("iterations") = 0, py::arg("svg") = false,
+           "Plans for a snapshot dict (frame, squads, own_buildings, enemies, upgrades, production); returns the plan as a dict "
+           "(with svg=True also 'svg': the plan drawn on the region map).")
       .def_property_readonly("algorithm", [](const PlannerObject& p) { return p.config().algorithm; })
       .def_property_readonly("threads", [](const PlannerObject& p) { return p.config().threads; });
   m.def("algorithms", [] {
@@ -783,17 +793,18 @@ PYBIND11_MODULE(staralgo, m) {
   // ---- matches and statistics ----
   m.def("match", [](const std::vector<std::string>& scenarios, const std::string& a, const std::string& b, int games, double budget_ms,
                     std::uint64_t iterations, std::uint64_t seed, int jobs, double combat_noise, double travel_noise, int interval,
-                    const std::shared_ptr<RegionGraph>& graph, double sprt_elo0, double sprt_elo1) {
+                    const std::shared_ptr<RegionGraph>& graph, double sprt_elo0, double sprt_elo1, bool svg) {
     planner::SprtParams sp;
     sp.elo0 = sprt_elo0;
     sp.elo1 = sprt_elo1;
     sp.validate();
-    return match(scenarios, a, b, games, budget_ms, iterations, seed, jobs, combat_noise, travel_noise, interval, graph, sp);
+    return match(scenarios, a, b, games, budget_ms, iterations, seed, jobs, combat_noise, travel_noise, interval, graph, sp, svg);
   }, py::arg("scenarios"), py::arg("a") = "mctscd", py::arg("b") = "attack-nearest", py::arg("games") = 10, py::arg("budget_ms") = 5.0,
      py::arg("iterations") = 0, py::arg("seed") = 1, py::arg("jobs") = 1, py::arg("combat_noise") = 0.0, py::arg("travel_noise") = 0.0,
-     py::arg("interval") = 24, py::arg("graph") = nullptr, py::arg("sprt_elo0") = 0.0, py::arg("sprt_elo1") = 50.0,
+     py::arg("interval") = 24, py::arg("graph") = nullptr, py::arg("sprt_elo0") = 0.0, py::arg("sprt_elo1") = 50.0, py::arg("svg") = false,
      "Plays games between two algorithm specs (sides alternate; pairs share a seed). Returns the summary with its intervals, "
-     "the SPRT verdict and 'records': one dict per game, ready for pandas.DataFrame.");
+     "the SPRT verdict and 'records': one dict per game, ready for pandas.DataFrame. svg=True adds the pictures: "
+     "'svg' (the running score) and each record's 'svg' (its timeline and last frame).");
   m.def("wilson_interval", [](double points, double n) {
     const planner::Interval i = planner::wilson_interval(points, n);
     return py::make_tuple(i.low, i.high);

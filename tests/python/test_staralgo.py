@@ -169,3 +169,18 @@ def test_statistics_functions():
     assert round(lo, 4) == 0.2553 and round(hi, 4) == 0.3662
     assert abs(sa.elo_from_score(0.76) - 200.24) < 0.01
     assert abs(sa.score_from_elo(sa.elo_from_score(0.3)) - 0.3) < 1e-12
+
+
+def test_pictures(mid):
+    import xml.etree.ElementTree as ET
+    snap = mid.snapshot(0)
+    plan = sa.Planner(mid.graph).plan(snap, budget_ms=0, iterations=100, svg=True)
+    root = ET.fromstring(plan["svg"])  # well-formed XML
+    circles = [e for e in root.iter() if e.get("class") == "squad"]
+    assert len(circles) == len(snap["squads"])
+    moves = sum(o["order"] in ("move", "retreat") for o in plan["orders"])
+    assert len([e for e in root.iter() if e.get("class") == "order-move"]) == moves
+    r = sa.match([SMALL], a="attack-nearest", b="hold", games=2, budget_ms=0, iterations=1, svg=True)
+    ET.fromstring(r["svg"])
+    game = ET.fromstring(r["records"][0]["svg"])
+    assert [e.get("class") for e in game.iter() if e.get("class", "").startswith("value-")] == ["value-a", "value-b"]
