@@ -10,6 +10,8 @@ option(STARALGO_WITH_MIMALLOC "Take arena blocks from mimalloc heaps" ON)
 option(STARALGO_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(STARALGO_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(STARALGO_BUILD_CLI "Build the staralgo command-line tool" ${PROJECT_IS_TOP_LEVEL})
+# libFuzzer targets of the loaders (clang; the `fuzz` preset turns it on with the sanitizers).
+option(STARALGO_BUILD_FUZZ "Build the libFuzzer targets (tests/fuzz) instead of their replay tests" OFF)
 # Position-independent code, so the static libraries can go into a shared object (an OpenBW bot,
 # a Python module, a JNA library).
 option(STARALGO_PIC "Build position-independent code" ON)
@@ -86,7 +88,10 @@ if(STARALGO_INSTALL)
   include(StaralgoInstall)
 endif()
 
-if(STARALGO_BUILD_TESTS)
+if(STARALGO_BUILD_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+elseif(STARALGO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

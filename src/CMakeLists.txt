@@ -2,12 +2,12 @@ include(GNUInstallDirs)
 # One target per layer, lowest first. Each links only the layers below it.
 
 # ---- core ------------------------------------------------------------------------------------
-add_library(staralgo_core STATIC core/arena.cpp core/file_io.cpp core/version.cpp)
+add_library(staralgo_core STATIC core/arena.cpp core/checked.cpp core/file_io.cpp core/version.cpp)
 set_source_files_properties(core/version.cpp PROPERTIES COMPILE_DEFINITIONS STARALGO_VERSION="${PROJECT_VERSION}")
 add_library(staralgo::core ALIAS staralgo_core)
 target_include_directories(staralgo_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(staralgo_core PUBLIC cxx_std_20)
-target_link_libraries(staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> PUBLIC Threads::Threads)
+target_link_libraries(staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> ${STARALGO_FMT} PUBLIC Threads::Threads)
 if(STARALGO_WITH_MIMALLOC)
   target_compile_definitions(staralgo_core PRIVATE STARALGO_WITH_MIMALLOC=1)
   target_link_libraries(staralgo_core PRIVATE mimalloc)

@@ -100,7 +100,7 @@ void write_log(const std::string& path, const planner::MatchResult& r) {
                                 {"frames", g.frames},  {"by_limit", g.by_limit},   {"balance_a", g.balance_a},
                                 {"decisions", g.decisions}, {"a_iterations", g.a_iterations}, {"b_iterations", g.b_iterations},
                                 {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us},
-                                {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us},
+                                {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us}, {"production_capped", g.production_capped},
                                 {"latency_edges_ms", planner::kLatencyEdgesMs},
                                 {"a_latency", g.latency[0]}, {"b_latency", g.latency[1]}};
     f << j.dump() << "\n";

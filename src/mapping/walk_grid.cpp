@@ -128,7 +128,8 @@ void parse_starts(WalkGrid& grid, const std::string& text, const std::string& so
     if (lines[i].find_first_not_of(" \t") == std::string_view::npos) continue;
     const auto v = ints_of(lines[i], fmt::format("{}:{}", source, i + 1));
     if (v.size() != 2) throw ParseError(fmt::format("{}:{}: expected 'tileX tileY'", source, i + 1));
-    if (v[0] < 0 || v[1] < 0 || v[0] * 4 >= grid.width || v[1] * 4 >= grid.height)
+    // In 64-bit: a tile of 2^30 must not wrap round into the map.
+    if (v[0] < 0 || v[1] < 0 || 4LL * v[0] >= grid.width || 4LL * v[1] >= grid.height)
       throw ParseError(fmt::format("{}:{}: start tile ({}, {}) is outside the map", source, i + 1, v[0], v[1]));
     // BWAPI gives the top-left tile of the 4x3-tile town hall.
     grid.starts.push_back({(v[0] + 2.0f) * kBuildTilePx, (v[1] + 1.5f) * kBuildTilePx});
@@ -144,6 +145,9 @@ void parse_neutrals(WalkGrid& grid, const std::string& text, const std::string& 
       throw ParseError(fmt::format("{}:{}: expected 'type resources tileX tileY tileW tileH', found {} numbers", source, i + 1, v.size()));
     if (v[4] < 0 || v[5] < 0 || v[4] > 64 || v[5] > 64)
       throw ParseError(fmt::format("{}:{}: footprint {}x{} tiles is not plausible", source, i + 1, v[4], v[5]));
+    // The footprint's top-left tile must lie on the map (block_neutrals walks its cells).
+    if (v[2] < 0 || v[3] < 0 || 4LL * v[2] >= grid.width || 4LL * v[3] >= grid.height)
+      throw ParseError(fmt::format("{}:{}: neutral at tile ({}, {}) is outside the map", source, i + 1, v[2], v[3]));
     grid.neutrals.push_back(Neutral{v[0], v[1], v[2], v[3], v[4], v[5]});
   }
 }

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "staralgo/core/checked.h"
 #include "staralgo/core/error.h"
 
 namespace staralgo::model::detail {
@@ -68,15 +69,16 @@ int CsvTable::integer(std::size_t row, std::string_view col, bool empty_ok, int 
     if (empty_ok) return fallback;
     fail(row, col, "empty, expected an integer");
   }
-  int v = 0;
+  // Integral reals such as "4.0" are accepted; every value goes through the checked helper, so
+  // 2147483648 is "outside" rather than a wrapped negative number.
+  long long v = 0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size()) {
-    // Accept integral reals such as "4.0".
-    double d = real(row, col);
-    if (d != std::floor(d)) fail(row, col, fmt::format("'{}' is not an integer", s));
-    return static_cast<int>(d);
+  const double d = ec == std::errc() && p == s.data() + s.size() ? static_cast<double>(v) : real(row, col);
+  try {
+    return static_cast<int>(checked_integer(d, -kMaxTableInteger, kMaxTableInteger, "value"));
+  } catch (const ParseError& e) {
+    fail(row, col, e.what());
   }
-  return v;
 }
 
 double CsvTable::real(std::size_t row, std::string_view col, bool empty_ok, double fallback) const {

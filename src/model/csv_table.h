@@ -9,6 +9,10 @@
 
 namespace staralgo::model::detail {
 
+/// Every integer of a table lies within +-kMaxTableInteger (1e6): statistics scaled by 256 (hit
+/// points, damage in fixed point) stay far from int overflow.
+inline constexpr long long kMaxTableInteger = 1000000;
+
 class CsvTable {
  public:
   /// Parses `text`; `source` names it in errors. Throws ParseError on ragged rows or an empty
@@ -22,7 +26,8 @@ class CsvTable {
 
   std::string_view str(std::size_t row, std::size_t col) const { return rows_[row][col]; }
   std::string_view str(std::size_t row, std::string_view col) const { return str(row, column(col)); }
-  /// Integer field; an empty field gives `fallback` when allowed, otherwise ParseError.
+  /// Integer field within +-kMaxTableInteger; an empty field gives `fallback` when allowed,
+  /// otherwise ParseError.
   int integer(std::size_t row, std::string_view col, bool empty_ok = false, int fallback = 0) const;
   double real(std::size_t row, std::string_view col, bool empty_ok = false, double fallback = 0) const;
   bool flag(std::size_t row, std::string_view col) const;

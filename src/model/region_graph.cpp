@@ -10,6 +10,7 @@
 #include <queue>
 #include <sstream>
 
+#include "staralgo/core/checked.h"
 #include "staralgo/core/error.h"
 
 namespace staralgo::model {
@@ -235,10 +236,19 @@ std::string RegionGraph::to_json() const {
 }
 
 namespace {
+// Map coordinates and sizes in px: Brood War maps are at most 256 x 256 tiles (8,192 px a side);
+// the bound leaves room for other games' maps and keeps every cast defined.
+constexpr double kMaxCoordinatePx = 1 << 20;
+
+double read_number(const nlohmann::json& v, double lo, double hi, const std::string& where) {
+  if (!v.is_number()) throw ParseError(where + ": not a number");
+  return checked_number(v.get<double>(), lo, hi, where);
+}
 Position read_pos(const nlohmann::json& v, const std::string& where) {
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
     throw ParseError(where + ": expected [x, y]");
-  return {v[0].get<float>(), v[1].get<float>()};
+  return {static_cast<float>(read_number(v[0], -kMaxCoordinatePx, kMaxCoordinatePx, where + " x")),
+          static_cast<float>(read_number(v[1], -kMaxCoordinatePx, kMaxCoordinatePx, where + " y"))};
 }
 const nlohmann::json& field(const nlohmann::json& o, const char* name, const std::string& where) {
   if (!o.is_object() || !o.contains(name)) throw ParseError(fmt::format("{}: missing field '{}'", where, name));
@@ -278,9 +288,17 @@ RegionGraph RegionGraph::from_json(const std::string& text, const std::string& s
     if (j.contains("map")) {
       const auto& m = j["map"];
       only_fields(m, {"name", "width_px", "height_px"}, source + ": map");
-      b.set_map(m.value("name", std::string()), m.value("width_px", 0), m.value("height_px", 0));
+      auto side = [&](const char* key) {
+        if (!m.contains(key)) return 0;
+        const auto& v = m[key];
+        if (!v.is_number()) throw ParseError(fmt::format("{}: map.{} is not a number", source, key));
+        return static_cast<int>(checked_integer(v.get<double>(), 0, static_cast<long long>(kMaxCoordinatePx), fmt::format("{}: map.{}", source, key)));
+      };
+      if (m.contains("name") && !m["name"].is_string()) throw ParseError(source + ": map.name is not a string");
+      b.set_map(m.value("name", std::string()), side("width_px"), side("height_px"));
     }
-    if (j.contains("air_neighbour_radius_px")) b.set_air_neighbour_radius(j["air_neighbour_radius_px"].get<float>());
+    if (j.contains("air_neighbour_radius_px"))
+      b.set_air_neighbour_radius(static_cast<float>(read_number(j["air_neighbour_radius_px"], 0, kMaxCoordinatePx, source + ": air_neighbour_radius_px")));
     const auto& rs = field(j, "regions", source);
     if (!rs.is_array()) throw ParseError(source + ": 'regions' is not an array");
     std::vector<const nlohmann::json*> by_id(rs.size(), nullptr);
@@ -304,7 +322,8 @@ RegionGraph RegionGraph::from_json(const std::string& text, const std::string& s
           only_fields(bj, {"position", "start"}, where + " base");
           bases.push_back(Base{read_pos(field(bj, "position", where), where + " base"), bj.value("start", false)});
         }
-      b.add_region(read_pos(field(r, "center", where), where + ".center"), r.value("size_px2", 0.0f), std::move(bases));
+      const double size = r.contains("size_px2") ? read_number(r["size_px2"], 0, kMaxCoordinatePx * kMaxCoordinatePx, where + ".size_px2") : 0.0;
+      b.add_region(read_pos(field(r, "center", where), where + ".center"), static_cast<float>(size), std::move(bases));
     }
     const auto& cs = field(j, "chokepoints", source);
     if (!cs.is_array()) throw ParseError(source + ": 'chokepoints' is not an array");
@@ -326,10 +345,10 @@ RegionGraph RegionGraph::from_json(const std::string& text, const std::string& s
         e2 = read_pos(ends[1], where + ".ends");
       }
       const auto& w = field(c, "width", where);
-      if (!w.is_number()) throw ParseError(where + ": 'width' is not a number");
+      const double width = read_number(w, 0, kMaxCoordinatePx, where + ".width");
       try {
         b.add_chokepoint(static_cast<RegionId>(a), static_cast<RegionId>(bb), read_pos(field(c, "center", where), where + ".center"),
-                         w.get<float>(), e1, e2);
+                         static_cast<float>(width), e1, e2);
       } catch (const InvalidArgument& e) {
         throw InvalidArgument(fmt::format("{}: {}", where, e.what()));
       }

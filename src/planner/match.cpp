@@ -29,6 +29,7 @@ void MatchConfig::validate() const {
   if (!(combat_noise >= 0 && combat_noise < 1)) bad("combat_noise", combat_noise, "must be in [0, 1)");
   if (!(travel_noise >= 0 && travel_noise < 1)) bad("travel_noise", travel_noise, "must be in [0, 1)");
   if (!(draw_margin >= 0 && draw_margin < 1)) bad("draw_margin", draw_margin, "must be in [0, 1)");
+  if (max_units_per_side < 1 || max_units_per_side > 100000) bad("max_units_per_side", max_units_per_side, "must be in 1..100000");
   sprt.validate();
   world.validate();
 }
@@ -68,7 +69,7 @@ class Game {
       eliminated = eliminated_side();
       if (eliminated >= 0 || w_.frame() >= sc_.frame_limit || !any_mobile()) break;
       const Frame now = w_.frame();
-      produce(now);
+      produce(now, rec);
       if (now >= next_decision) {
         if (cfg_.timeline) rec.timeline.push_back(timeline_point(a_side));
         perturb_fights();
@@ -160,18 +161,27 @@ class Game {
     return false;
   }
 
-  void produce(Frame now) {
+  void produce(Frame now, GameRecord& rec) {
     bool added = false;
     for (int side = 0; side < 2; ++side) {
       bool has_building = false;
-      for (const Group& g : w_.groups()) has_building |= g.player == player_of(side) && g.is_building();
+      long long units = 0;
+      for (const Group& g : w_.groups())
+        if (g.player == player_of(side)) has_building |= g.is_building(), units += g.count;
       for (std::size_t i = 0; i < next_production_[side].size(); ++i) {
         Frame& next = next_production_[side][i];
         const Production& p = sc_.sides[side].production[i];
         while (next <= now) {
           if (has_building)
-            for (const UnitObservation& u : p.units)
-              if (!w_.full()) add(side, u), added = true;
+            for (const UnitObservation& u : p.units) {
+              if (w_.full() || units + u.count > cfg_.max_units_per_side) {
+                rec.production_capped = true;
+                continue;
+              }
+              add(side, u);
+              units += u.count;
+              added = true;
+            }
           next += p.every;
         }
       }
@@ -311,11 +321,26 @@ class Game {
 
 }  // namespace
 
+namespace {
+// What plan() would reject must not reach the world: the match builds its state from the
+// scenario directly, so each side's observation goes through the planner's checks first.
+void validate_scenario(const Scenario& scenario, Planner& planner) {
+  for (int side = 0; side < 2; ++side) {
+    try {
+      (void)planner.observe(scenario.snapshot(side));
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument(fmt::format("scenario '{}', side {}: {}", scenario.name, side, e.what()));
+    }
+  }
+}
+}  // namespace
+
 GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, const PlannerConfig& a, const PlannerConfig& b,
                      int a_side, const MatchConfig& config) {
   config.validate();
   if (a_side != 0 && a_side != 1) throw InvalidArgument(fmt::format("play_game: a_side {} is not 0 or 1", a_side));
   Planner pa(graph, a), pb(graph, b);
+  validate_scenario(scenario, pa);
   Game game(scenario, graph, config);
   return game.play(pa, pb, a_side);
 }

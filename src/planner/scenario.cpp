@@ -50,10 +50,14 @@ class Reader {
     if (v < lo || v > hi) fail(path, fmt::format("{} is outside {}..{}", v, lo, hi));
     return v;
   }
-  double number(const json& j, const std::string& path) const {
+  // Hit points and shields of one unit, and map positions in px: beyond these no input is
+  // meaningful, and within them every later cast (fixed-point hit points) is defined.
+  static constexpr double kMaxUnitPool = 100000, kMaxCoordinatePx = 1 << 20;
+  double number(const json& j, const std::string& path, double lo, double hi) const {
     if (!j.is_number()) fail(path, "must be a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail(path, "must be finite");
+    if (v < lo || v > hi) fail(path, fmt::format("{} is outside [{}, {}]", v, lo, hi));
     return v;
   }
   std::string string(const json& j, const std::string& path) const {
@@ -72,7 +76,8 @@ class Reader {
     if (j.contains("position")) {
       const json& p = j["position"];
       if (!p.is_array() || p.size() != 2) fail(path + ".position", "must be [x, y] in px");
-      const Position pos{static_cast<float>(number(p[0], path + ".position[0]")), static_cast<float>(number(p[1], path + ".position[1]"))};
+      const Position pos{static_cast<float>(number(p[0], path + ".position[0]", -kMaxCoordinatePx, kMaxCoordinatePx)),
+                         static_cast<float>(number(p[1], path + ".position[1]", -kMaxCoordinatePx, kMaxCoordinatePx))};
       return graph_.nearest_region(pos);
     }
     if (j.contains("start")) return start(integer(j["start"], path + ".start", 0, 63), path);
@@ -110,8 +115,8 @@ class Reader {
     if (j["type"].is_number_integer()) u.type_id = static_cast<int>(integer(j["type"], path + ".type", 0, 255));
     else u.type = string(j["type"], path + ".type");
     if (j.contains("count")) u.count = static_cast<int>(integer(j["count"], path + ".count", 1, 10000));
-    if (j.contains("hp")) u.hit_points = static_cast<float>(number(j["hp"], path + ".hp"));
-    if (j.contains("shields")) u.shields = static_cast<float>(number(j["shields"], path + ".shields"));
+    if (j.contains("hp")) u.hit_points = static_cast<float>(number(j["hp"], path + ".hp", 0, kMaxUnitPool));
+    if (j.contains("shields")) u.shields = static_cast<float>(number(j["shields"], path + ".shields", 0, kMaxUnitPool));
     if (j.contains("at")) u.region = placement(j["at"], path + ".at");
     else if (default_at) u.region = placement(*default_at, path + " (default at)");
     else fail(path, "missing 'at'");

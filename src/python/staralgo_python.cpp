@@ -456,6 +456,7 @@ py::dict record_dict(const planner::GameRecord& g, int index) {
   d["score_a"] = g.winner == 0 ? 1.0 : g.winner == 1 ? 0.0 : 0.5;
   d["frames"] = g.frames;
   d["by_limit"] = g.by_limit;
+  d["production_capped"] = g.production_capped;
   d["balance_a"] = g.balance_a;
   d["decisions"] = g.decisions;
   d["a_iterations"] = g.a_iterations;

@@ -46,6 +46,9 @@ struct MatchConfig {
   /// Snapshots carry both sides' production schedules (fog-free), so the searches play the
   /// reinforcements into their futures.
   bool observe_production = true;
+  /// Production stops adding units to a side that already has this many (Brood War's supply
+  /// cap allows at most 400 units a side); GameRecord::production_capped says it happened.
+  int max_units_per_side = 1000;
   /// The sequential test the summary reports (match_stats.h); it never stops a match early.
   SprtParams sprt;
   void validate() const;            ///< throws InvalidArgument naming the bad field
@@ -78,6 +81,7 @@ struct GameRecord {
   Frame frames = 0;                 ///< frames played
   double balance_a = 0;             ///< destroy-score balance at the end, A's view, [-1, 1]
   bool by_limit = false;            ///< decided at the frame limit
+  bool production_capped = false;   ///< some production was skipped (MatchConfig::max_units_per_side)
   int decisions = 0;                ///< planner calls per side
   std::uint64_t a_iterations = 0, b_iterations = 0;
   std::int64_t a_max_us = 0, b_max_us = 0;      ///< slowest planner call of each side after the first
@@ -103,7 +107,9 @@ struct MatchResult {
 };
 
 /// Plays one game: player A (config `a`) takes scenario side `a_side`. Deterministic for a
-/// seed when both budgets are iteration caps (budget_ms = 0).
+/// seed when both budgets are iteration caps (budget_ms = 0). Both sides' observations are
+/// checked first as Planner::plan checks a snapshot: a bad scenario is an InvalidArgument
+/// naming it and the problem, before any game is played.
 GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, const PlannerConfig& a,
                      const PlannerConfig& b, int a_side, const MatchConfig& config);
 
