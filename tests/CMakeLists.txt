@@ -49,6 +49,11 @@ if(TARGET staralgo)
   add_test(NAME cli.json_outputs_match_schemas
            COMMAND ${STARALGO_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate_outputs.py ${SA} ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/docs/schemas)
   set_tests_properties(cli.json_outputs_match_schemas PROPERTIES LABELS "unit;cli" TIMEOUT 300)
+  # Every hostile input we know of is a named error or a correct run: no internal error, crash,
+  # hang or raw binary on stderr (the reliability issue's list and the fuzz regressions).
+  add_test(NAME cli.bad_inputs_give_named_errors
+           COMMAND ${STARALGO_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.py ${SA} ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+  set_tests_properties(cli.bad_inputs_give_named_errors PROPERTIES LABELS "unit;cli" TIMEOUT 600 PASS_REGULAR_EXPRESSION " 0 crashes, hangs or internal errors")
   # Usage errors exit 2 like bad input (docs/formats.md, exit codes).
   foreach(case "frobnicate" "plan;--budget-ms;abc" "match;--games;0;--scenario;x.json" "plan;--scenario;x.json;--threads;0"
                "plan;--scenario;x.json;--iterations;-1" "plan;--scenario;x.json;--budget-ms;inf" "match;--scenario;x.json;--threads;-3")

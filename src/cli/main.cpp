@@ -10,6 +10,30 @@
 #include "staralgo/core/error.h"
 #include "staralgo/core/version.h"
 
+namespace {
+// A message quotes what the user gave, which may be binary: control bytes and bytes that are not
+// UTF-8 are printed as \xNN, not sent raw to the terminal.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    for (int k = 1; k < len; ++k)
+      if (i + k >= s.size() || (static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) len = 0;
+    if (len == 1 && (c >= 0x20 || c == '\n' || c == '\t') && c != 0x7F) {
+      out += s[i];
+    } else if (len > 1) {
+      out.append(s, i, static_cast<std::size_t>(len));
+    } else {
+      out += fmt::format("\\x{:02x}", c);
+      len = 1;
+    }
+    i += static_cast<std::size_t>(len);
+  }
+  return out;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"staralgo: squad movement planning for StarCraft: Brood War (MCTSCD and Negamax)"};
   app.set_version_flag("--version", std::string("staralgo ") + staralgo::version());
@@ -36,7 +60,7 @@ int main(int argc, char** argv) {
       known += (known.empty() ? "" : ", ") + c.sub->get_name();
     }
     if (!found) {
-      std::fprintf(stderr, "staralgo: unknown command '%s' (commands: %s; --help for more)\n", first.c_str(), known.c_str());
+      std::fprintf(stderr, "staralgo: unknown command '%s' (commands: %s; --help for more)\n", printable(first).c_str(), known.c_str());
       return 2;
     }
   }
@@ -51,10 +75,10 @@ int main(int argc, char** argv) {
     for (const auto& c : commands)
       if (c.sub->parsed()) return c.run();
   } catch (const staralgo::Error& e) {
-    std::fprintf(stderr, "staralgo: error: %s\n", e.what());
+    std::fprintf(stderr, "staralgo: error: %s\n", printable(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "staralgo: internal error: %s\n", e.what());
+    std::fprintf(stderr, "staralgo: internal error: %s\n", printable(e.what()).c_str());
     return 3;
   }
   return 1;
