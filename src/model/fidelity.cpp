@@ -17,7 +17,7 @@ Army read_army(const UnitCatalog& cat, const nlohmann::json& arr, const std::str
   if (!arr.is_array()) throw ParseError(where + ": army is not an array");
   for (const auto& e : arr) {
     const UnitType* t = cat.find(e.at("type").get<std::string>());
-    if (!t) throw ParseError(fmt::format("{}: unknown unit type '{}'", where, e.at("type").get<std::string>()));
+    if (!t) throw ParseError(fmt::format("{}: unknown unit type '{:.64}'", where, e.at("type").get<std::string>()));
     army.push_back({t->id, e.at("count").get<int>(), 0});
   }
   return army;

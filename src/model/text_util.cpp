@@ -50,7 +50,9 @@ int edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string nearest(std::string_view s, const std::vector<std::string_view>& candidates) {
-  const std::string want = normalize_name(s);
+  // Names are short (BWAPI's longest is 40 characters): compare only the query's head, so a
+  // 100 kB "name" costs what a long name does, not seconds of edit distances.
+  const std::string want = normalize_name(s.substr(0, 64));
   std::string best;
   int best_d = 1 << 30;
   for (std::string_view c : candidates) {
@@ -64,6 +66,11 @@ std::string nearest(std::string_view s, const std::vector<std::string_view>& can
     }
   }
   return best;
+}
+
+std::string shown(std::string_view s) {
+  if (s.size() <= 64) return std::string(s);
+  return std::string(s.substr(0, 48)) + "... (" + std::to_string(s.size()) + " characters)";
 }
 
 }  // namespace staralgo::model::detail

@@ -220,7 +220,7 @@ std::string UnitCatalog::nearest_name(std::string_view name) const { return deta
 
 const UnitType& UnitCatalog::by_name(std::string_view name) const {
   if (const UnitType* t = find(name)) return *t;
-  throw InvalidArgument(fmt::format("unknown unit type '{}' (did you mean {}?)", name, nearest_name(name)));
+  throw InvalidArgument(fmt::format("unknown unit type '{}' (did you mean {}?)", detail::shown(name), nearest_name(name)));
 }
 
 std::vector<UnitTypeId> UnitCatalog::ids() const {

@@ -58,7 +58,7 @@ Upgrades parse_upgrades(std::string_view text) {
     auto u = upgrade_from_name(name);
     if (!u) {
       std::vector<std::string_view> names(std::begin(kNames), std::end(kNames));
-      throw InvalidArgument(fmt::format("unknown upgrade '{}' (did you mean {}?)", name,
+      throw InvalidArgument(fmt::format("unknown upgrade '{}' (did you mean {}?)", detail::shown(name),
                                         detail::nearest(name, names)));
     }
     int lvl = 1;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
@@ -36,6 +37,15 @@ void PlannerConfig::validate() const {
     throw InvalidArgument(fmt::format("PlannerConfig.async_slice_ms = {}: must be in (0, 10000]", async_slice_ms));
   r.model.validate();
 }
+
+namespace {
+std::atomic<bool>& testing_fail_next_slice() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+}  // namespace
+
+void testing::fail_next_worker_slice() noexcept { testing_fail_next_slice().store(true); }
 
 struct Planner::Impl {
   model::RegionGraph graph;
@@ -189,6 +199,7 @@ struct Planner::Impl {
   // when one arrives. Catches everything: nothing escapes the thread.
   void worker_loop(RootState root) noexcept {
     try {
+      if (testing_fail_next_slice().exchange(false)) throw Error("injected worker failure (planner::testing)");
       double slice = config.async_slice_ms;
       auto d = std::make_unique<Decision>();
       recall_scripts(root);  // the remembered scripts are the worker's while it runs
@@ -203,6 +214,7 @@ struct Planner::Impl {
             recall_scripts(root);
           }
         }
+        if (testing_fail_next_slice().exchange(false)) throw Error("injected worker failure (planner::testing)");
         const std::int64_t t0 = now_ns();
         strategy->decide(root.state, SearchBudget::millis(slice), *executor, *d);
         Plan p = make_plan(root, *d);
@@ -282,7 +294,10 @@ void Planner::update(const Snapshot& snapshot) {
   }
   if (std::array<model::Upgrades, 2>{snapshot.own_upgrades, snapshot.enemy_upgrades} != im.upgrades ||
       production_of(snapshot, im.catalog, im.graph, im.locate) != im.model->production()) {
-    // New upgrades or production change the rules: restart the worker on a rebuilt model.
+    // New upgrades or production change the rules: restart the worker on a rebuilt model. The
+    // snapshot is checked first against the running model (read only, so the worker may go on
+    // using it): a bad one throws here and leaves the search running, as for any other update.
+    (void)build_root(snapshot, *im.model, im.locate);
     im.stop_worker();
     im.start_worker(im.observe(snapshot));
     return;

@@ -145,7 +145,7 @@ class Builder {
     } else if (!o.type.empty()) {
       t = catalog_.find(o.type);
       if (!t)
-        throw InvalidArgument(fmt::format("{}: unknown unit type '{}' (nearest: {})", where, o.type, catalog_.nearest_name(o.type)));
+        throw InvalidArgument(fmt::format("{}: unknown unit type '{:.64}' (nearest: {})", where, o.type, catalog_.nearest_name(o.type)));
     } else {
       throw InvalidArgument(fmt::format("{}: no unit type (set type_id or type)", where));
     }
@@ -227,7 +227,7 @@ std::vector<model::Reinforcement> production_of(const Snapshot& snap, const mode
       t = &catalog.type(static_cast<UnitTypeId>(p.type_id));
     } else {
       t = catalog.find(p.type);
-      if (!t) throw InvalidArgument(fmt::format("{}: unknown unit type '{}' (nearest: {})", where, p.type, catalog.nearest_name(p.type)));
+      if (!t) throw InvalidArgument(fmt::format("{}: unknown unit type '{:.64}' (nearest: {})", where, p.type, catalog.nearest_name(p.type)));
     }
     if (t->is_building || !t->is_plannable) throw InvalidArgument(fmt::format("{}: {} is not a plannable mobile unit", where, t->name));
     if (p.count < 1 || p.count > 1000) throw InvalidArgument(fmt::format("{}: count {} is outside 1..1000", where, p.count));

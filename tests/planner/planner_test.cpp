@@ -379,6 +379,69 @@ TEST(Planner, AsyncBadSnapshotThrowsOnTheBotsThread) {
   EXPECT_EQ(p.collect().orders.size(), 3u);  // the search went on with the last good snapshot
 }
 
+TEST(Planner, AsyncBadSnapshotWithNewUpgradesKeepsTheSearchRunning) {
+  // It used to stop the worker first: poll() then kept returning a stale plan and collect()
+  // said "no background search".
+  Planner p(test::grid_graph(), make_config([](PlannerConfig& c) { c.async_slice_ms = 1; }));
+  p.begin(skirmish());
+  ASSERT_TRUE(wait_for_plan(p).has_value());
+  Snapshot s = skirmish();
+  s.own_upgrades.set(model::Upgrade::kTerranInfantryWeapons, 1);
+  s.squads[0].units[0].count = -1;
+  EXPECT_THROW(p.update(s), InvalidArgument);
+  ASSERT_TRUE(wait_for_plan(p).has_value());
+  EXPECT_EQ(p.collect().orders.size(), 3u);
+}
+
+TEST(Planner, AsyncCallsInAnyOrderAreDefined) {
+  Planner p(test::grid_graph(), make_config([](PlannerConfig& c) { c.async_slice_ms = 1; }));
+  EXPECT_FALSE(p.poll().has_value());                                                     // poll before begin
+  expect_error<InvalidArgument>([&] { p.collect(); }, "no background search");            // collect before begin
+  p.update(skirmish());                                                                   // update before begin: begins
+  ASSERT_TRUE(wait_for_plan(p).has_value());
+  p.begin(skirmish());                                                                    // begin while running: an update
+  expect_error<InvalidArgument>([&] { p.observe(skirmish()); }, "background search is running");
+  EXPECT_EQ(p.collect().orders.size(), 3u);
+  EXPECT_FALSE(p.poll().has_value());                                                     // collected: nothing pending
+  expect_error<InvalidArgument>([&] { p.collect(); }, "no background search");            // collect twice
+  Snapshot bad = skirmish();
+  bad.squads[0].units[0].count = -1;
+  EXPECT_THROW(p.begin(bad), InvalidArgument);                                            // a bad first snapshot
+  EXPECT_FALSE(p.poll().has_value());
+  expect_error<InvalidArgument>([&] { p.collect(); }, "no background search");            // nothing started
+  EXPECT_EQ(p.plan(skirmish(), SearchBudget::capped(20)).orders.size(), 3u);              // synchronous again
+  p.begin(skirmish());                                                                    // and async again
+  ASSERT_TRUE(wait_for_plan(p).has_value());
+}
+
+TEST(Planner, AFailureInsideTheWorkerSurfacesOnTheNextCall) {
+  for (int call = 0; call < 3; ++call) {
+    Planner p(test::grid_graph(), make_config([](PlannerConfig& c) { c.async_slice_ms = 1; }));
+    p.begin(skirmish());
+    ASSERT_TRUE(wait_for_plan(p).has_value());
+    testing::fail_next_worker_slice();
+    // The worker fails on its next slice (1 ms slices: well within the wait); the next call,
+    // whichever it is, rethrows the failure on the bot's thread.
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    bool surfaced = false;
+    try {
+      if (call == 0) (void)p.poll();
+      else if (call == 1) p.update(skirmish());
+      else (void)p.collect();
+    } catch (const Error& e) {
+      surfaced = std::string(e.what()).find("injected worker failure") != std::string::npos;
+      EXPECT_TRUE(surfaced) << e.what();
+    }
+    EXPECT_TRUE(surfaced) << "call " << call;
+    // Afterwards the planner is usable: no search runs, and both modes work.
+    expect_error<InvalidArgument>([&] { p.collect(); }, "no background search");
+    EXPECT_EQ(p.plan(skirmish(), SearchBudget::capped(20)).orders.size(), 3u);
+    p.begin(skirmish());
+    ASSERT_TRUE(wait_for_plan(p).has_value());
+    EXPECT_EQ(p.collect().orders.size(), 3u);
+  }
+}
+
 TEST(Planner, DestructorStopsARunningSearch) {
   auto p = std::make_unique<Planner>(test::grid_graph(), make_config([](PlannerConfig& c) { c.threads = 2; c.async_slice_ms = 1; }));
   p->begin(skirmish());

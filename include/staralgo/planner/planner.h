@@ -95,4 +95,12 @@ class Planner {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Test hooks (not for bots).
+namespace testing {
+/// The next background search slice of whichever Planner runs one first fails inside its
+/// worker thread, as an unexpected error would: tests check that it surfaces on the bot's next
+/// call and leaves the Planner usable.
+void fail_next_worker_slice() noexcept;
+}  // namespace testing
+
 }  // namespace staralgo::planner
