@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole bench suite on this machine (2 cores): builds the release preset, runs the Google
 # Benchmark model benches (3 repetitions, interleaved) and the paired search measurements, and
-# prints the tables docs/benchmarks.md quotes. Takes about 5 minutes.
+# prints the tables docs/benchmarks.md quotes, then plays a full-length game at 5 ms per call.
+# Takes about 10 minutes (--quick: about 1, without the long game).
 # Usage: bench/run.sh [--quick]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,3 +18,8 @@ echo "## search (paired, interleaved rounds; ratios within this run)"
 echo
 echo "## behaviour signature"
 ./build/release/src/cli/staralgo bench --data data --expect data/bench_signature.json
+if [[ "${1:-}" != "--quick" ]]; then
+  echo
+  echo "## a full-length game at 5 ms per call (bench/long_game.py)"
+  python3 bench/long_game.py build/release/src/cli/staralgo
+fi

@@ -31,7 +31,7 @@ namespace {
 struct MatchOptions {
   std::vector<std::string> scenarios;
   std::string map, a = "mctscd", b = "attack-nearest", world_combat, log, trace, svg;
-  int games = 10, threads = 0, jobs = 1, interval = 24;
+  int games = 10, threads = 0, jobs = 1, interval = 24, frame_limit = 0;
   double budget_ms = 5, budget_b_ms = -1, combat_noise = 0, travel_noise = 0;
   planner::SprtParams sprt;
   std::uint64_t iterations = 0;
@@ -64,6 +64,12 @@ void load_scenarios(const MatchOptions& o, Loaded& out) {
       m = out.maps.back().get();
     }
     out.plan.scenarios.push_back(planner::load_scenario(path, m->graph));
+    if (o.frame_limit > 0) {
+      planner::Scenario& sc = out.plan.scenarios.back();
+      if (o.frame_limit <= sc.frame)
+        throw InvalidArgument(fmt::format("--frame-limit {} is not after scenario '{}''s start frame {}", o.frame_limit, sc.name, sc.frame));
+      sc.frame_limit = o.frame_limit;
+    }
     out.plan.graphs.push_back(&m->graph);
   }
   out.plan.games = o.games;
@@ -90,6 +96,10 @@ planner::MatchConfig match_config(const MatchOptions& o) {
   return cfg;
 }
 
+nlohmann::ordered_json latency_json(const planner::LatencySummary& l) {
+  return {{"calls", l.calls}, {"p50", l.p50}, {"p99", l.p99}, {"p999", l.p999}, {"max", l.max}, {"over_twice_budget", l.over_twice_budget}};
+}
+
 void write_log(const std::string& path, const planner::MatchResult& r) {
   std::ofstream f(path);
   if (!f) throw Error(fmt::format("{}: cannot write the game log", path));
@@ -102,7 +112,8 @@ void write_log(const std::string& path, const planner::MatchResult& r) {
                                 {"a_max_us", g.a_max_us}, {"b_max_us", g.b_max_us},
                                 {"a_first_us", g.a_first_us}, {"b_first_us", g.b_first_us}, {"production_capped", g.production_capped},
                                 {"latency_edges_ms", planner::kLatencyEdgesMs},
-                                {"a_latency", g.latency[0]}, {"b_latency", g.latency[1]}};
+                                {"a_latency", g.latency[0]}, {"b_latency", g.latency[1]},
+                                {"a_latency_ms", latency_json(g.latency_summary[0])}, {"b_latency_ms", latency_json(g.latency_summary[1])}};
     f << j.dump() << "\n";
   }
 }
@@ -230,6 +241,8 @@ Command register_match(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Search workers of both planners (1..16)")->check(CLI::Range(1, 16));
   sub->add_option("--seed", o->seed, "Base seed");
   sub->add_option("--interval", o->interval, "Frames between planner calls")->check(CLI::Range(1, 86400));
+  sub->add_option("--frame-limit", o->frame_limit, "End every game at this frame instead of the scenario's (0: the scenario's)")
+      ->check(CLI::Range(0, 24 * 3600 * 4));
   sub->add_option("--jobs", o->jobs, "Games played at once")->check(CLI::Range(1, 64));
   sub->add_option("--world-combat", o->world_combat, "The world's combat model: sustained, decreased, lanchester");
   sub->add_option("--combat-noise", o->combat_noise, "Fight outcome noise x: pools scaled by 1+U(-x,x) per call");

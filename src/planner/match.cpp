@@ -87,6 +87,7 @@ class Game {
             int bin = 0;
             while (bin < kLatencyBins - 1 && ms > kLatencyEdgesMs[static_cast<std::size_t>(bin)]) ++bin;
             ++rec.latency[is_a ? 0 : 1][static_cast<std::size_t>(bin)];
+            call_ms_[is_a ? 0 : 1].push_back(ms);
           }
         }
         ++rec.decisions;
@@ -102,6 +103,17 @@ class Game {
       rec.timeline.push_back(timeline_point(a_side));
       for (const Group& g : w_.groups())
         rec.final_groups.push_back({(g.player == player_of(a_side)) ? 0 : 1, g.type, g.count, g.region, g.is_building()});
+    }
+    for (int k = 0; k < 2; ++k) {
+      std::vector<double>& v = call_ms_[k];
+      LatencySummary& ls = rec.latency_summary[k];
+      ls.calls = static_cast<int>(v.size());
+      if (v.empty()) continue;
+      std::sort(v.begin(), v.end());
+      auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))]; };
+      ls.p50 = at(0.5), ls.p99 = at(0.99), ls.p999 = at(0.999), ls.max = v.back();
+      const double budget = k == 0 || cfg_.budget_b_ms < 0 ? cfg_.budget_ms : cfg_.budget_b_ms;  // A's, or B's own
+      if (budget > 0) ls.over_twice_budget = static_cast<int>(v.end() - std::upper_bound(v.begin(), v.end(), 2 * budget));
     }
     rec.frames = w_.frame() - sc_.frame;
     const double v = model::DestroyScoreEvaluation().value(wm_, w_);
@@ -317,6 +329,7 @@ class Game {
   GameState w_;
   Rng rng_;
   std::array<std::vector<Frame>, 2> next_production_;
+  std::array<std::vector<double>, 2> call_ms_;  ///< A's [0] and B's [1] call latencies after the first
 };
 
 }  // namespace

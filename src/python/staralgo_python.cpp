@@ -463,6 +463,12 @@ py::dict record_dict(const planner::GameRecord& g, int index) {
   d["b_iterations"] = g.b_iterations;
   d["a_max_us"] = g.a_max_us;
   d["b_max_us"] = g.b_max_us;
+  for (int k = 0; k < 2; ++k) {
+    const planner::LatencySummary& l = g.latency_summary[static_cast<std::size_t>(k)];
+    d[k == 0 ? "a_latency_ms" : "b_latency_ms"] = py::dict(py::arg("calls") = l.calls, py::arg("p50") = l.p50, py::arg("p99") = l.p99,
+                                                            py::arg("p999") = l.p999, py::arg("max") = l.max,
+                                                            py::arg("over_twice_budget") = l.over_twice_budget);
+  }
   return d;
 }
 

@@ -174,6 +174,13 @@ TEST(Pictures, LatencyHistogramCountsEveryCallButTheFirst) {
     int calls = 0;
     for (int n : r.latency[side]) calls += n;
     EXPECT_EQ(calls, r.decisions - 1) << side;
+    const LatencySummary& l = r.latency_summary[side];
+    EXPECT_EQ(l.calls, calls);
+    EXPECT_LE(l.p50, l.p99);
+    EXPECT_LE(l.p99, l.p999);
+    EXPECT_LE(l.p999, l.max);
+    EXPECT_GT(l.max, 0);
+    EXPECT_LE(l.over_twice_budget, l.calls);
   }
 }
 

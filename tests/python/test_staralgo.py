@@ -160,7 +160,7 @@ def test_match_records_and_statistics():
     assert (lo, hi) == sa.wilson_interval(r["a_wins"] + r["draws"] / 2, 6)
     assert r["sprt"]["verdict"] in ("H0", "H1", "continue")
     def outcome(records):  # everything but the wall-clock fields
-        return [{k: v for k, v in g.items() if not k.endswith("_us")} for g in records]
+        return [{k: v for k, v in g.items() if not k.endswith("_us") and "latency" not in k} for g in records]
     assert outcome(sa.match([SMALL], **kw)["records"]) == outcome(r["records"])  # iteration caps: reproducible
 
 

@@ -73,6 +73,13 @@ struct FinalGroup {
 inline constexpr std::array<double, 10> kLatencyEdgesMs = {0.5, 1, 2, 4, 5, 6, 8, 12, 16, 32};
 inline constexpr int kLatencyBins = static_cast<int>(kLatencyEdgesMs.size()) + 1;
 
+/// One player's planner-call latencies in a game (every call after the first), in ms.
+struct LatencySummary {
+  int calls = 0;
+  double p50 = 0, p99 = 0, p999 = 0, max = 0;
+  int over_twice_budget = 0;  ///< calls longer than twice the budget (0 without a budget)
+};
+
 struct GameRecord {
   int winner = -1;                  ///< 0 = player A, 1 = player B, -1 = draw
   int a_side = 0;                   ///< the scenario side A played
@@ -88,6 +95,7 @@ struct GameRecord {
   std::int64_t a_first_us = 0, b_first_us = 0;  ///< the first call (builds the model and arenas)
   /// Latency of every planner call after the first, per player (A [0], B [1]), in bins.
   std::array<std::array<int, kLatencyBins>, 2> latency{};
+  std::array<LatencySummary, 2> latency_summary{};  ///< the same calls' percentiles, A [0], B [1]
   std::vector<TimelinePoint> timeline;  ///< with MatchConfig::timeline: both sides' army value at every decision
   std::vector<FinalGroup> final_groups; ///< with MatchConfig::timeline: the world at the end
   /// With MatchConfig::trace: one line per decision and side — frame, side, the world's groups
