@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """A full-length game at 5 ms per call (86,400 frames: an hour of game time, 3,600 planner calls
-a side), MCTSCD against itself: how many calls exceeded twice the budget, the latency
-percentiles, and whether memory grew (peak RSS of the long game against a 10-minute one).
+a side), MCTSCD against hold on a mirror where holding defends well enough for the game to last
+(destination-mirror: most such games go to the limit): how many calls exceeded twice the
+budget, the latency percentiles, and whether memory grew (peak RSS of the long game against a
+10-minute one).
 
 Usage: bench/long_game.py [STARALGO] [SCENARIO]
 """
@@ -18,7 +20,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 def game(sa, scenario, frames, log):
     start = json.load(open(scenario)).get("frame", 0)
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    subprocess.run([sa, "match", "--scenario", scenario, "--a", "mctscd", "--b", "mctscd", "--games", "1", "--budget-ms", "5",
+    subprocess.run([sa, "match", "--scenario", scenario, "--a", "mctscd", "--b", "hold", "--games", "1", "--budget-ms", "5",
                     "--frame-limit", str(start + frames), "--log", log, "--quiet", "--json"], check=True, stdout=subprocess.DEVNULL)
     peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # KiB, the largest child so far
     with open(log) as f:
@@ -27,7 +29,7 @@ def game(sa, scenario, frames, log):
 
 def main() -> int:
     sa = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build/release/src/cli/staralgo")
-    scenario = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "data/scenarios/python-mirror.json")
+    scenario = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "data/scenarios/destination-mirror.json")
     tmp = tempfile.mkdtemp(prefix="staralgo-long-")
     short, rss_short = game(sa, scenario, 14400, os.path.join(tmp, "short.jsonl"))
     long, rss_long = game(sa, scenario, 86400, os.path.join(tmp, "long.jsonl"))
