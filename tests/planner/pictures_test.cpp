@@ -9,9 +9,13 @@
 #include "staralgo/planner/match.h"
 #include "staralgo/planner/pictures.h"
 #include "staralgo/planner/planner.h"
+#include "planner/planner_test_util.h"
 
 namespace staralgo::planner {
 namespace {
+
+using test_util::squad;
+using test_util::unit;
 
 // Tags open and close in order; returns "" or what is wrong.
 std::string xml_problem(const std::string& svg) {
@@ -40,21 +44,6 @@ int count(const std::string& s, const std::string& what) {
   int n = 0;
   for (std::size_t i = s.find(what); i != std::string::npos; i = s.find(what, i + 1)) ++n;
   return n;
-}
-
-UnitObservation unit(const char* type, int count, RegionId region) {
-  UnitObservation u;
-  u.type = type;
-  u.count = count;
-  u.region = region;
-  return u;
-}
-
-SquadObservation squad(int id, std::vector<UnitObservation> units) {
-  SquadObservation q;
-  q.id = id;
-  q.units = std::move(units);
-  return q;
 }
 
 Snapshot two_squads_and_enemies() {

@@ -18,21 +18,8 @@ namespace staralgo::planner {
 namespace {
 
 using test_util::make_config;
-
-SquadObservation squad(int id, std::vector<UnitObservation> units) {
-  SquadObservation q;
-  q.id = id;
-  q.units = std::move(units);
-  return q;
-}
-
-UnitObservation unit(const char* type, int count, RegionId r) {
-  UnitObservation u;
-  u.type = type;
-  u.count = count;
-  u.region = r;
-  return u;
-}
+using test_util::squad;
+using test_util::unit;
 
 // Terran at the top-left of the 4x4 grid, Protoss at the bottom-right, a skirmish in between.
 Snapshot skirmish() {
