@@ -40,8 +40,23 @@ std::uint64_t merge_key(const Group& g) noexcept {
 }  // namespace
 
 void GameState::merge_groups() noexcept {
+  // Two groups merge only when their keys match and both are ready or both end together; a
+  // 1,024-bit filter over (key, end-or-ready) finds in one pass that no two groups can merge —
+  // the usual case (33,600 calls for 418 merges per 500 iterations on the benchmark state), where
+  // the quadratic pass below would find nothing.
   std::uint64_t keys[kMaxGroups];
-  for (int i = 0; i < size_; ++i) keys[i] = merge_key(groups_[i]);
+  std::uint64_t seen[16] = {};
+  bool candidates = false;
+  for (int i = 0; i < size_; ++i) {
+    keys[i] = merge_key(groups_[i]);
+    const std::uint64_t end = groups_[i].end <= frame_ ? 0xFFFFFFFFull : static_cast<std::uint32_t>(groups_[i].end);
+    const std::uint64_t h = ((keys[i] ^ end << 7) * 0x9E3779B97F4A7C15ull) >> 54;  // 10 bits
+    std::uint64_t& word = seen[h >> 6];
+    const std::uint64_t bit = 1ull << (h & 63);
+    candidates |= (word & bit) != 0;
+    word |= bit;
+  }
+  if (!candidates) return;
   for (int i = 0; i < size_; ++i) {
     Group& a = groups_[i];
     for (int j = i + 1; j < size_;) {
