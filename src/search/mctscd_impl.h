@@ -339,7 +339,9 @@ struct Mctscd<G>::Impl {
   // workers. Returns the nodes reused.
   std::uint64_t prepare_trees(const State& root, Player root_player, int trees, bool tree_mode) noexcept {
     const int n = n_workers;
-    const std::size_t cap_per_worker = std::max<std::size_t>(params.memory_cap_bytes / n, std::size_t{1} << 20);
+    // The cap is for all workers together; each needs at least one arena block (256 KiB), so
+    // only a cap below 256 KiB per worker is exceeded (docs/formats.md, bounds).
+    const std::size_t cap_per_worker = std::max<std::size_t>(params.memory_cap_bytes / n, NodePool::kBlockBytes);
     std::size_t used = 0;
     for (auto& p : pools) used += p->bytes_used();  // spare blocks kept by resets do not count
     const bool can_reuse =

@@ -429,6 +429,17 @@ TEST(Planner, AFailureInsideTheWorkerSurfacesOnTheNextCall) {
   }
 }
 
+TEST(Planner, TheMemoryCapHoldsForAllWorkersTogether) {
+  // Each worker used to take at least 1 MiB, so memory_mb=1 with 2 workers used 2 MiB.
+  for (int threads : {1, 2}) {
+    Planner p(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = "mctscd:memory_mb=1,reuse=false"; c.threads = threads; }));
+    const Plan plan = p.plan(skirmish(), SearchBudget::capped(20000));
+    EXPECT_LE(plan.stats.arena_bytes, std::size_t{1} << 20) << threads << " workers";
+    EXPECT_TRUE(plan.stats.memory_capped) << threads << " workers";
+    EXPECT_EQ(plan.orders.size(), 3u);
+  }
+}
+
 TEST(Planner, DestructorStopsARunningSearch) {
   auto p = std::make_unique<Planner>(test::grid_graph(), make_config([](PlannerConfig& c) { c.threads = 2; c.async_slice_ms = 1; }));
   p->begin(skirmish());

@@ -65,7 +65,8 @@ class NodePool {
   static constexpr int kMaxChunks = 1 << (24 - kChunkBits);   // 16 M nodes a worker
   static constexpr int kWorkerShift = 26;
 
-  explicit NodePool(int worker) : worker_(static_cast<std::uint32_t>(worker)), arena_(std::size_t{256} << 10) {}
+  static constexpr std::size_t kBlockBytes = std::size_t{256} << 10;  ///< one arena block
+  explicit NodePool(int worker) : worker_(static_cast<std::uint32_t>(worker)), arena_(kBlockBytes) {}
 
   /// A new node with room for `payload` bytes of move and state; kNullNode when the cap is hit.
   std::uint32_t allocate(std::size_t payload, NodeData*& data) noexcept {
