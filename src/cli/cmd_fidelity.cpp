@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "json_output.h"
 #include "staralgo/core/error.h"
+#include "staralgo/core/file_io.h"
 #include "staralgo/model/fidelity.h"
 
 namespace staralgo::cli {
@@ -20,14 +21,11 @@ struct FidelityOptions {
 };
 
 int run_fidelity(const FidelityOptions& o) {
-  std::ifstream in(o.data, std::ios::binary);
-  if (!in) throw ParseError(fmt::format("{}: cannot open file", o.data));
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_text_file(o.data);
   auto predictors = model::standard_fidelity_predictors();
   for (auto& p : predictors)
     if (!p.naive && p.options.damage.per_hit_rules) p.options.combat.splash_weight = o.splash;
-  const auto reports = model::evaluate_fidelity(model::UnitCatalog::standard(), ss.str(), predictors, o.data);
+  const auto reports = model::evaluate_fidelity(model::UnitCatalog::standard(), text, predictors, o.data);
   if (o.json) {
     nlohmann::ordered_json out = json_header("staralgo-fidelity");
     out["data"] = o.data;

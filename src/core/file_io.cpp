@@ -1,5 +1,6 @@
 #include "staralgo/core/file_io.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +9,9 @@
 namespace staralgo {
 
 std::string read_text_file(const std::string& path) {
+  // A folder opens as an empty stream on Linux: say what it is instead of "malformed JSON".
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ParseError(path + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path + ": cannot open file");
   std::ostringstream ss;

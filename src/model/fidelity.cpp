@@ -130,6 +130,9 @@ std::vector<FidelityReport> evaluate_fidelity(const UnitCatalog& catalog, const 
       throw ParseError(fmt::format("{}: {}", where, e.what()));
     }
   }
+  // Nothing to score is an error, not a 0 % agreement: an empty file, or one of only draws.
+  if (!reports.empty() && reports.front().all.fights == 0)
+    throw ParseError(fmt::format("{}: no fights to score ({} left out)", source, reports.front().skipped));
   return reports;
 }
 

@@ -48,6 +48,10 @@ def main() -> int:
         ["match", "--scenario", small, "--budget-ms", "0", "--iterations", "1", "--games", "2", "--sprt-elo0", "50", "--sprt-elo1", "0"],
         ["frobnicate"],
     ]
+    # These are wrong whatever the command does with them: they must fail (they once exited 0).
+    must_fail = [["fidelity", "--data", empty], ["fidelity", "--data", tmp], ["plan", "--scenario", tmp],
+                 ["combat", "--a", "12 Terran_Marine", "--b", "0 Zerg_Zergling"]]
+    cases += must_fail
     bad = 0
     for args in cases:
         try:
@@ -59,6 +63,9 @@ def main() -> int:
         err = r.stderr.decode("utf-8", "replace")
         if r.returncode < 0 or r.returncode == 3 or "internal error" in err:
             print(f"BAD (exit {r.returncode}):", " ".join(a[:60] for a in args), "->", err[:200])
+            bad += 1
+        elif args in must_fail and r.returncode == 0:
+            print("ACCEPTED (exit 0):", " ".join(a[:60] for a in args))
             bad += 1
         elif r.returncode != 0 and not err.strip():
             print(f"SILENT (exit {r.returncode}):", " ".join(a[:60] for a in args))
