@@ -71,6 +71,7 @@ TEST(MapAnalyzer, DegenerateInput) {
   EXPECT_THROW(parse("type octile\nheight 2\nwidth 2\nmap\n..\n"), ParseError);       // missing row
   EXPECT_THROW(parse("type octile\nheight 1\nwidth 2\nmap\n.x\n"), ParseError);       // unknown terrain
   EXPECT_THROW(parse("type octile\nheight 5000\nwidth 5000\nmap\n"), ParseError);     // over the limit
+  EXPECT_THROW(parse("type octile\nheight 2049\nwidth 16\nmap\n"), ParseError);      // one cell over kMaxGridSide
   EXPECT_THROW(parse("type octile\nheight -1\nwidth 2\nmap\n"), ParseError);
   try {
     parse("type octile\nheight 2\nwidth 3\nmap\n...\n.q.\n");

@@ -14,9 +14,10 @@ namespace staralgo::mapping {
 
 inline constexpr int kWalkCellPx = 8;
 inline constexpr int kBuildTilePx = 32;
-/// Largest grid side accepted (walk cells). Brood War maps are at most 1024; 4096 leaves room
-/// for other games' grids and is analysed in a few seconds.
-inline constexpr int kMaxGridSide = 4096;
+/// Largest grid side accepted (walk cells). Brood War maps are at most 1024; 2048 leaves room
+/// for other games' grids and keeps an analysis near a second and under 100 MB (a 4096-cell
+/// side took up to 20 s and 420 MB).
+inline constexpr int kMaxGridSide = 2048;
 
 /// A neutral unit of a BWAPI dump: mineral field (176-178), geyser (188) or other.
 struct Neutral {
