@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "staralgo/core/checked.h"
 #include "staralgo/core/error.h"
 
 namespace staralgo::mapping {
@@ -36,12 +37,14 @@ std::vector<int> ints_of(std::string_view line, const std::string& where) {
   while (i < line.size()) {
     while (i < line.size() && sep(line[i])) ++i;
     if (i >= line.size()) break;
-    int v = 0;
+    long long v = 0;
     auto [p, ec] = std::from_chars(line.data() + i, line.data() + line.size(), v);
+    if (ec == std::errc::result_out_of_range) throw ParseError(fmt::format("{}: '{}' is out of range", where, line.substr(i, 24)));
     if (ec != std::errc()) throw ParseError(fmt::format("{}: '{}' is not an integer", where, line.substr(i, 12)));
     i = static_cast<std::size_t>(p - line.data());
     if (i < line.size() && !sep(line[i])) throw ParseError(fmt::format("{}: unexpected character '{}'", where, line[i]));
-    out.push_back(v);
+    // Sidecar numbers are tiles, unit types and resource amounts: a billion is already absurd.
+    out.push_back(static_cast<int>(checked_integer(static_cast<double>(v), -1000000000, 1000000000, where + " value")));
   }
   return out;
 }

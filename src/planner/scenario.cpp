@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "staralgo/core/checked.h"
 #include "staralgo/core/error.h"
 #include "staralgo/core/file_io.h"
 
@@ -46,9 +47,14 @@ class Reader {
   }
   long long integer(const json& j, const std::string& path, long long lo, long long hi) const {
     if (!j.is_number_integer()) fail(path, "must be an integer");
-    const long long v = j.get<long long>();
-    if (v < lo || v > hi) fail(path, fmt::format("{} is outside {}..{}", v, lo, hi));
-    return v;
+    // An unsigned beyond the signed range must not wrap into it (get<long long> would).
+    if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
+      fail(path, fmt::format("{} is outside {}..{}", j.get<std::uint64_t>(), lo, hi));
+    try {
+      return checked_integer(static_cast<double>(j.get<long long>()), lo, hi, "value");
+    } catch (const ParseError&) {
+      fail(path, fmt::format("{} is outside {}..{}", j.get<long long>(), lo, hi));
+    }
   }
   // Hit points and shields of one unit, and map positions in px: beyond these no input is
   // meaningful, and within them every later cast (fixed-point hit points) is defined.

@@ -82,7 +82,10 @@ TEST(HostileInput, SidecarTilesOutsideTheMapAreNamed) {
   for (int y = 0; y < 64; ++y) m += std::string(64, '.') + "\n";
   mapping::WalkGrid g = mapping::parse_octile_map(m, "m");
   // 1073741824 * 4 wrapped to 0 and passed the bounds check.
-  EXPECT_NE(error_of<ParseError>([&] { mapping::parse_starts(g, "1073741824 1073741824\n", "s"); }).find("outside the map"), std::string::npos);
+  EXPECT_NE(error_of<ParseError>([&] { mapping::parse_starts(g, "1073741824 1073741824\n", "s"); }).find("outside -1000000000..1000000000"),
+            std::string::npos);
+  EXPECT_NE(error_of<ParseError>([&] { mapping::parse_starts(g, "536870912 3\n", "s"); }).find("outside the map"), std::string::npos);
+  EXPECT_NE(error_of<ParseError>([&] { mapping::parse_starts(g, "99999999999999999999 3\n", "s"); }).find("out of range"), std::string::npos);
   EXPECT_NE(error_of<ParseError>([&] { mapping::parse_neutrals(g, "176 1500 99999999 -5 2 1\n", "n"); }).find("outside the map"),
             std::string::npos);
   mapping::parse_starts(g, "2 2\n", "s");  // a good one still works
