@@ -38,7 +38,8 @@ struct MapFrame {
   MapFrame(const model::RegionGraph& g, double width, double x_off, double y_off) {
     double mw = g.map_width_px(), mh = g.map_height_px();
     if (mw <= 0 || mh <= 0) {  // a graph without map size: the regions' extent
-      for (const auto& r : g.regions()) mw = std::max<double>(mw, r.center.x + 64), mh = std::max<double>(mh, r.center.y + 64);
+      for (const auto& r : g.regions())
+        mw = std::max(mw, static_cast<double>(r.center.x) + 64), mh = std::max(mh, static_cast<double>(r.center.y) + 64);
     }
     mw = std::max(mw, 1.0), mh = std::max(mh, 1.0);
     scale = width / mw;
@@ -102,7 +103,8 @@ double pool_of(const UnitObservation& u) {
   const model::UnitCatalog& cat = model::UnitCatalog::standard();
   const model::UnitType* t = u.type_id >= 0 && cat.contains(u.type_id) ? &cat.type(static_cast<UnitTypeId>(u.type_id)) : cat.find(u.type);
   if (!t) return 0;
-  const double hp = u.hit_points.value_or(static_cast<float>(t->hit_points)) + u.shields.value_or(static_cast<float>(t->shields));
+  const double hp = static_cast<double>(u.hit_points.value_or(static_cast<float>(t->hit_points))) +
+                    static_cast<double>(u.shields.value_or(static_cast<float>(t->shields)));
   return std::max(0, u.count) * std::max(1.0, hp);
 }
 

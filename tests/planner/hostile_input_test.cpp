@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -44,9 +45,9 @@ TEST(HostileInput, CheckedNumbersNameTheValueAndTheRange) {
             std::string::npos);
   EXPECT_NE(error_of<ParseError>([] { checked_integer(1e300, 0, 1000, "w"); }).find("outside"), std::string::npos);
   EXPECT_NE(error_of<ParseError>([] { checked_integer(2.5, 0, 10, "n"); }).find("not an integer"), std::string::npos);
-  EXPECT_NE(error_of<InvalidArgument>([] { checked_integer(NAN, 0, 10, "n", InputError::kInvalidArgument); }).find("not an integer"),
+  EXPECT_NE(error_of<InvalidArgument>([] { checked_integer(std::numeric_limits<double>::quiet_NaN(), 0, 10, "n", InputError::kInvalidArgument); }).find("not an integer"),
             std::string::npos);
-  EXPECT_NE(error_of<ParseError>([] { checked_number(INFINITY, 0, 1, "r"); }).find("not finite"), std::string::npos);
+  EXPECT_NE(error_of<ParseError>([] { checked_number(std::numeric_limits<double>::infinity(), 0, 1, "r"); }).find("not finite"), std::string::npos);
   EXPECT_NE(error_of<ParseError>([] { checked_number(-0.5, 0, 1, "r"); }).find("outside [0, 1]"), std::string::npos);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "staralgo/core/error.h"
@@ -117,7 +118,7 @@ TEST(MatchStats, BadSprtParametersAreNamed) {
     }
   };
   bad({50, 0, 0.05, 0.05}, "elo0 < elo1");
-  bad({0, NAN, 0.05, 0.05}, "finite");
+  bad({0, std::numeric_limits<double>::quiet_NaN(), 0.05, 0.05}, "finite");
   bad({0, 50, 0.0, 0.05}, "alpha");
   bad({0, 50, 0.05, 0.7}, "beta");
 }
