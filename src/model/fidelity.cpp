@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "staralgo/core/checked.h"
 #include "staralgo/core/error.h"
 
 namespace staralgo::model {
@@ -18,7 +19,10 @@ Army read_army(const UnitCatalog& cat, const nlohmann::json& arr, const std::str
   for (const auto& e : arr) {
     const UnitType* t = cat.find(e.at("type").get<std::string>());
     if (!t) throw ParseError(fmt::format("{}: unknown unit type '{:.64}'", where, e.at("type").get<std::string>()));
-    army.push_back({t->id, e.at("count").get<int>(), 0});
+    const auto& c = e.at("count");
+    if (!c.is_number()) throw ParseError(where + ": count is not a number");
+    // As parse_army: 1..10,000 units (a count of 1e9 overflowed the naive rule's products).
+    army.push_back({t->id, static_cast<int>(checked_integer(c.get<double>(), 1, 10000, where + ": count")), 0});
   }
   return army;
 }

@@ -49,7 +49,10 @@ def main() -> int:
         ["frobnicate"],
     ]
     # These are wrong whatever the command does with them: they must fail (they once exited 0).
-    must_fail = [["fidelity", "--data", empty], ["fidelity", "--data", tmp], ["plan", "--scenario", tmp],
+    big = os.path.join(tmp, "big-count.jsonl")
+    with open(os.path.join(data, "combats", "sparcraft_dev.jsonl")) as fh, open(big, "w") as out:
+        out.write(fh.readline().replace('"count":2', '"count":1e9', 1))
+    must_fail = [["fidelity", "--data", big], ["fidelity", "--data", empty], ["fidelity", "--data", tmp], ["plan", "--scenario", tmp],
                  ["combat", "--a", "12 Terran_Marine", "--b", "0 Zerg_Zergling"]]
     cases += must_fail
     bad = 0
