@@ -1,4 +1,13 @@
-find_package(GTest REQUIRED)
+# GoogleTest from Debian's package, or built from a source tree (STARALGO_GTEST_SOURCE_DIR, e.g.
+# /usr/src/googletest from libgtest-dev) for builds the packaged library cannot serve (-m32).
+set(STARALGO_GTEST_SOURCE_DIR "" CACHE PATH "Build GoogleTest from this source folder instead of find_package(GTest)")
+if(STARALGO_GTEST_SOURCE_DIR)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${STARALGO_GTEST_SOURCE_DIR} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # Tests read shipped data from the project's own data/ folder, never ../shared.

@@ -1,10 +1,14 @@
 // mctscd: Monte-Carlo tree search considering durations (search/mctscd.h) over squad scripts
 // (the default) or over the original per-group orders — its settings, their schema and its
 // strategies. Adding a key: one line in schema() below.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "search_settings.h"
+#include "staralgo/core/error.h"
 #include "squad_decisions.h"
 #include "staralgo/search/mctscd.h"
 
@@ -63,7 +67,12 @@ const ParamSchema<Settings>& schema() {
     mem.default_value = std::to_string(search::MctscdParams{}.memory_cap_bytes >> 20);
     mem.help = "all search trees together (MiB); a full tree stops growing, the search goes on";
     t.custom(std::move(mem), [](Settings& x, const SpecSetting& v) {
-      x.engine.memory_cap_bytes = static_cast<std::size_t>(v.number) << 20;
+      // At most half the address space: a 32-bit build (a Windows bot DLL) has 2,047 MiB, and
+      // 4,096 << 20 would wrap to 0 there.
+      constexpr std::size_t kMaxMb = std::numeric_limits<std::size_t>::max() >> 21;
+      if (v.integer < 1 || static_cast<unsigned long long>(v.integer) > kMaxMb)
+        throw InvalidArgument(fmt::format("key 'memory_mb' = {}: this build can address at most {} MiB", v.integer, kMaxMb));
+      x.engine.memory_cap_bytes = static_cast<std::size_t>(v.integer) << 20;
     });
     t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
