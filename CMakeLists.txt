@@ -40,10 +40,23 @@ include(StaralgoPgo)
 
 # ---- third-party (Debian packages) -----------------------------------------------------------
 find_package(Threads REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
+# nlohmann-json is header-only: its CMake package, or its headers from a folder the user gives
+# (STARALGO_JSON_INCLUDE_DIR, e.g. a source tree's include/), so a bot needs no system package.
+find_package(nlohmann_json 3.10 QUIET)
+if(NOT TARGET nlohmann_json::nlohmann_json)
+  if(STARALGO_INSTALL)
+    message(FATAL_ERROR "nlohmann-json's CMake package was not found; with STARALGO_INSTALL=ON it is required")
+  endif()
+  find_path(STARALGO_JSON_INCLUDE_DIR nlohmann/json.hpp REQUIRED)
+  add_library(staralgo_nlohmann_json INTERFACE)
+  target_include_directories(staralgo_nlohmann_json SYSTEM INTERFACE ${STARALGO_JSON_INCLUDE_DIR})
+  add_library(nlohmann_json::nlohmann_json ALIAS staralgo_nlohmann_json)
+  message(STATUS "staralgo: nlohmann-json from ${STARALGO_JSON_INCLUDE_DIR}")
+endif()
 if(STARALGO_FMT_HEADER_ONLY)
   # Header-only fmt needs no library of the target's architecture: when fmt's CMake package
-  # does not fit (Debian's is 64-bit; a -m32 build refuses it), its headers alone serve.
+  # does not fit (Debian's is 64-bit; a -m32 build refuses it) or is not there, its headers
+  # alone serve, from STARALGO_FMT_INCLUDE_DIR when given (e.g. a source tree's include/).
   find_package(fmt QUIET)
   if(TARGET fmt::fmt-header-only)
     set(STARALGO_FMT fmt::fmt-header-only)

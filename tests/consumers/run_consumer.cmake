@@ -7,8 +7,12 @@ file(MAKE_DIRECTORY ${WORK})
 set(prefix ${WORK}/prefix)
 set(args -S ${consumer} -B ${WORK}/build -DCMAKE_BUILD_TYPE=Release)
 if(KIND STREQUAL "subdirectory")
-  # Also the build a DLL wants: fmt header-only, no oneTBB, no mimalloc (nothing to ship beside it).
-  list(APPEND args -DSTARALGO_SOURCE_DIR=${SOURCE} -DSTARALGO_FMT_HEADER_ONLY=ON -DSTARALGO_WITH_TBB=OFF -DSTARALGO_WITH_MIMALLOC=OFF)
+  # Also the build a DLL wants: fmt header-only, no oneTBB, no mimalloc (nothing to ship beside
+  # it), and no CMake package of fmt or nlohmann-json: their headers from folders given, as a
+  # Windows bot passes the libraries' source trees.
+  list(APPEND args -DSTARALGO_SOURCE_DIR=${SOURCE} -DSTARALGO_FMT_HEADER_ONLY=ON -DSTARALGO_WITH_TBB=OFF -DSTARALGO_WITH_MIMALLOC=OFF
+       -DCMAKE_DISABLE_FIND_PACKAGE_fmt=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
+       -DSTARALGO_FMT_INCLUDE_DIR=/usr/include -DSTARALGO_JSON_INCLUDE_DIR=/usr/include)
 else()
   # Install this build of staralgo into a private prefix first.
   execute_process(COMMAND ${CMAKE_COMMAND} --install ${BINARY} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
