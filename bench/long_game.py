@@ -9,7 +9,6 @@ Usage: bench/long_game.py [STARALGO] [SCENARIO]
 """
 import json
 import os
-import resource
 import subprocess
 import sys
 import tempfile
@@ -19,12 +18,14 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 
 def game(sa, scenario, frames, log):
     start = json.load(open(scenario)).get("frame", 0)
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    subprocess.run([sa, "match", "--scenario", scenario, "--a", "mctscd", "--b", "hold", "--games", "1", "--budget-ms", "5",
-                    "--frame-limit", str(start + frames), "--log", log, "--quiet", "--json"], check=True, stdout=subprocess.DEVNULL)
-    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # KiB, the largest child so far
+    proc = subprocess.Popen([sa, "match", "--scenario", scenario, "--a", "mctscd", "--b", "hold", "--games", "1", "--budget-ms", "5",
+                             "--frame-limit", str(start + frames), "--log", log, "--quiet", "--json"], stdout=subprocess.DEVNULL)
+    _, status, usage = os.wait4(proc.pid, 0)  # this game's own peak RSS (KiB), not the largest child's so far
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0:
+        raise SystemExit(f"long_game: staralgo match exited {proc.returncode}")
     with open(log) as f:
-        return json.loads(f.readline()), max(peak, before)
+        return json.loads(f.readline()), usage.ru_maxrss
 
 
 def main() -> int:

@@ -6,24 +6,16 @@ Usage: scripts/results_plot.py OUT_DIR [SVG_FILE]
 """
 import glob
 import json
-import math
 import os
 import sys
 
-Z95 = 1.959963984540054
+from results_table import wilson  # the same formula as match_stats.cpp
+
 # What each pairing must reach (docs/results.md, the plan-quality issue).
 TARGETS = {"mctscd-hold-5ms": 0.65, "mctscd-attack-5ms": 0.65, "mctscd-simret-5ms": 0.65, "mctscd-random-5ms": 0.95,
            "mctscd-negamax-5ms": 0.60, "negamax-hold-5ms": 0.55, "negamax-attack-5ms": 0.55, "negamax-simret-5ms": 0.55,
            "mctscd-1it-5ms": 0.70, "mctscd4x-mctscd-5ms": 0.60}
 LABELS = {"mctscd-1it-5ms": "mctscd 5 ms vs itself at 1 iteration", "mctscd4x-mctscd-5ms": "mctscd 20 ms vs itself at 5 ms"}
-
-
-def wilson(points, n):
-    p = points / n
-    d = 1 + Z95 * Z95 / n
-    c = (p + Z95 * Z95 / (2 * n)) / d
-    h = Z95 * math.sqrt(p * (1 - p) / n + Z95 * Z95 / (4 * n * n)) / d
-    return (0.0 if p == 0 else max(0.0, c - h)), (1.0 if p == 1 else min(1.0, c + h))
 
 
 def main() -> int:

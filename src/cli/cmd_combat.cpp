@@ -18,13 +18,6 @@ struct CombatOptions {
   bool json = false;
 };
 
-model::CombatModelKind parse_model(const std::string& s) {
-  if (s == "sustained") return model::CombatModelKind::kSustained;
-  if (s == "decreased") return model::CombatModelKind::kDecreased;
-  if (s == "lanchester") return model::CombatModelKind::kLanchester;
-  throw InvalidArgument(fmt::format("unknown combat model '{}' (sustained, decreased or lanchester)", s));
-}
-
 model::TargetOrder parse_order(const std::string& s) {
   if (s == "threat") return model::TargetOrder::kThreat;
   if (s == "learned") return model::TargetOrder::kLearnedPriority;
@@ -35,7 +28,7 @@ model::TargetOrder parse_order(const std::string& s) {
 int run_combat(const CombatOptions& o) {
   const auto& cat = model::UnitCatalog::standard();
   model::FightOptions fo;
-  fo.model = parse_model(o.model);
+  fo.model = model::parse_combat_model(o.model);
   fo.combat.target_order = parse_order(o.target_order);
   fo.combat.splash_weight = o.splash;
   fo.upgrades = {model::parse_upgrades(o.upgrades_a), model::parse_upgrades(o.upgrades_b)};

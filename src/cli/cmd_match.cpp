@@ -40,13 +40,6 @@ struct MatchOptions {
   bool json = false, quiet = false, no_orders = false, no_convoy = false, no_production = false;
 };
 
-model::CombatModelKind parse_combat(const std::string& s) {
-  if (s == "sustained") return model::CombatModelKind::kSustained;
-  if (s == "decreased") return model::CombatModelKind::kDecreased;
-  if (s == "lanchester") return model::CombatModelKind::kLanchester;
-  throw InvalidArgument(fmt::format("--world-combat '{}': expected sustained, decreased or lanchester", s));
-}
-
 // The scenarios and their maps (each map loaded once).
 struct Loaded {
   planner::MatchPlan plan;
@@ -86,7 +79,7 @@ planner::MatchConfig match_config(const MatchOptions& o) {
   cfg.combat_noise = o.combat_noise;
   cfg.travel_noise = o.travel_noise;
   cfg.seed = static_cast<std::uint64_t>(o.seed);
-  if (!o.world_combat.empty()) cfg.world.combat = parse_combat(o.world_combat);
+  if (!o.world_combat.empty()) cfg.world.combat = model::parse_combat_model(o.world_combat);
   cfg.trace = !o.trace.empty();
   cfg.timeline = !o.svg.empty();
   cfg.observe_orders = !o.no_orders;
@@ -133,9 +126,11 @@ void write_pictures(const std::string& dir, const MatchOptions& o, const Loaded&
   std::filesystem::create_directories(dir, ec);
   if (ec) throw Error(fmt::format("{}: cannot create the picture folder ({})", dir, ec.message()));
   write_text_file(dir + "/match.svg", planner::render_match_svg(r, o.a, o.b));
-  const std::size_t n = loaded.plan.scenarios.size();
-  for (std::size_t i = 0; i < r.records.size(); ++i)
-    write_text_file(fmt::format("{}/game-{:03}.svg", dir, i), planner::render_game_svg(*loaded.plan.graphs[(i / 2) % n], r.records[i], o.a, o.b));
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    const auto& g = r.records[i];
+    write_text_file(fmt::format("{}/game-{:03}.svg", dir, i),
+                    planner::render_game_svg(*loaded.plan.graphs[static_cast<std::size_t>(g.scenario_index)], g, o.a, o.b));
+  }
 }
 
 void print_result(const MatchOptions& o, const planner::MatchResult& r) {

@@ -250,6 +250,16 @@ int UnitCatalog::shield_damage_per_hit_256(const Weapon& w, int weapon_level, in
   return dmg < 128 ? 128 : dmg;
 }
 
+const char* to_string(Race r) noexcept {
+  switch (r) {
+    case Race::kTerran: return "Terran";
+    case Race::kZerg: return "Zerg";
+    case Race::kProtoss: return "Protoss";
+    case Race::kOther: return "Other";
+  }
+  return "?";
+}
+
 const char* to_string(DamageType t) noexcept {
   switch (t) {
     case DamageType::kNormal: return "Normal";

@@ -395,7 +395,9 @@ MatchResult play_match(const MatchPlan& plan, const PlannerConfig& a, const Plan
     PlannerConfig pa = a, pb = b;
     pa.seed = a.seed + static_cast<std::uint64_t>(i);
     pb.seed = b.seed + static_cast<std::uint64_t>(i) + 7919;
-    return play_game(plan.scenarios[sc], *plan.graphs[sc], pa, pb, i % 2, c);
+    GameRecord rec = play_game(plan.scenarios[sc], *plan.graphs[sc], pa, pb, i % 2, c);
+    rec.scenario_index = static_cast<int>(sc);
+    return rec;
   };
   std::vector<GameRecord> records(static_cast<std::size_t>(plan.games));
   std::vector<char> done(records.size(), 0);

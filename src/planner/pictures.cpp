@@ -76,22 +76,18 @@ std::string draw_map(const model::RegionGraph& g, const MapFrame& f) {
   return out;
 }
 
-// Markers in one region spread on a small ring around its centre, so they do not cover each other.
+// Markers in one region spread on a small ring around its centre, so they do not cover each other:
+// count() every marker first, then place() each.
 struct Spread {
-  std::vector<std::pair<RegionId, int>> used;  // region, markers placed
-  std::vector<std::pair<RegionId, int>> total;
-  void count(RegionId r) {
-    for (auto& [reg, n] : total)
-      if (reg == r) return void(++n);
-    total.emplace_back(r, 1);
+  std::vector<std::pair<RegionId, int>> total, placed;  // region, markers
+  static int& slot(std::vector<std::pair<RegionId, int>>& v, RegionId r) {
+    for (auto& [reg, n] : v)
+      if (reg == r) return n;
+    return v.emplace_back(r, 0).second;
   }
+  void count(RegionId r) { ++slot(total, r); }
   std::pair<double, double> place(RegionId r, const model::RegionGraph& g, const MapFrame& f) {
-    int k = 0, n = 1;
-    for (auto& [reg, c] : used)
-      if (reg == r) k = c++;
-    if (std::none_of(used.begin(), used.end(), [&](const auto& u) { return u.first == r; })) used.emplace_back(r, 1);
-    for (const auto& [reg, c] : total)
-      if (reg == r) n = c;
+    const int k = slot(placed, r)++, n = slot(total, r);
     const auto& c = g.region(r).center;
     if (n <= 1) return {f.x(c.x), f.y(c.y)};
     const double a = 2 * kPi * k / n - kPi / 2, d = 14;

@@ -214,20 +214,9 @@ planner::Snapshot to_snapshot(const py::dict& d) {
 
 py::tuple pos(Position p) { return py::make_tuple(p.x, p.y); }
 
-const char* order_name(Order o) {
-  switch (o) {
-    case Order::kMove: return "move";
-    case Order::kRetreat: return "retreat";
-    case Order::kAttack: return "attack";
-    case Order::kIdle:
-    case Order::kNothing: return "hold";
-  }
-  return "hold";
-}
-
 py::dict order_dict(const planner::OrderObservation& o) {
   py::dict d;
-  d["order"] = order_name(o.order);
+  d["order"] = model::to_string(o.order);
   if (o.target != kNoRegion) d["target"] = o.target;
   if (o.target_position) d["target_position"] = pos(*o.target_position);
   if (o.until >= 0) d["until"] = o.until;
@@ -235,10 +224,16 @@ py::dict order_dict(const planner::OrderObservation& o) {
   return d;
 }
 
+// An observed type as a dict shows it: its BWAPI name when the id is known, else what was given.
+py::object type_of(int type_id, const std::string& type) {
+  const UnitCatalog& cat = UnitCatalog::standard();
+  if (type_id < 0) return py::cast(type);
+  return cat.contains(type_id) ? py::cast(cat.type(static_cast<UnitTypeId>(type_id)).name) : py::cast(type_id);
+}
+
 py::dict unit_dict(const planner::UnitObservation& u) {
   py::dict d;
-  if (u.type_id >= 0) d["type"] = UnitCatalog::standard().contains(u.type_id) ? py::cast(UnitCatalog::standard().type(static_cast<UnitTypeId>(u.type_id)).name) : py::cast(u.type_id);
-  else d["type"] = u.type;
+  d["type"] = type_of(u.type_id, u.type);
   d["count"] = u.count;
   if (u.hit_points) d["hit_points"] = *u.hit_points;
   if (u.shields) d["shields"] = *u.shields;
@@ -282,7 +277,7 @@ py::dict snapshot_dict(const planner::Snapshot& s) {
   for (const auto& p : s.production) {
     py::dict e;
     e["enemy"] = p.enemy;
-    e["type"] = p.type_id >= 0 && UnitCatalog::standard().contains(p.type_id) ? UnitCatalog::standard().type(static_cast<UnitTypeId>(p.type_id)).name : p.type;
+    e["type"] = type_of(p.type_id, p.type);
     e["count"] = p.count;
     if (p.region != kNoRegion) e["region"] = p.region;
     if (p.position) e["position"] = pos(*p.position);
@@ -320,7 +315,7 @@ py::dict plan_dict(const planner::Plan& p) {
   for (const auto& o : p.orders) {
     py::dict e;
     e["squad"] = o.squad;
-    e["order"] = order_name(o.order);
+    e["order"] = model::to_string(o.order);
     e["region"] = o.region == kNoRegion ? py::none() : py::cast(o.region);
     e["target_region"] = o.target_region == kNoRegion ? py::none() : py::cast(o.target_region);
     e["target_position"] = pos(o.target_position);
@@ -363,16 +358,6 @@ py::dict graph_choke(const model::Chokepoint& c) {
                   py::arg("ends") = py::make_tuple(pos(c.end1), pos(c.end2)), py::arg("width_px") = c.width_px);
 }
 
-const char* race_name(model::Race r) {
-  switch (r) {
-    case model::Race::kTerran: return "Terran";
-    case model::Race::kZerg: return "Zerg";
-    case model::Race::kProtoss: return "Protoss";
-    case model::Race::kOther: return "Other";
-  }
-  return "Other";
-}
-
 py::dict weapon_dict(const model::Weapon& w) {
   if (!w.present()) return py::dict();
   return py::dict(py::arg("damage") = w.damage, py::arg("hits") = w.hits, py::arg("cooldown_frames") = w.cooldown_frames,
@@ -383,7 +368,7 @@ py::dict unit_type_dict(const model::UnitType& t) {
   py::dict d;
   d["id"] = t.id;
   d["name"] = t.name;
-  d["race"] = race_name(t.race);
+  d["race"] = model::to_string(t.race);
   d["category"] = t.category;
   d["hit_points"] = t.hit_points;
   d["shields"] = t.shields;
@@ -437,13 +422,6 @@ model::Army to_army(const py::handle& h, const std::string& what) {
   }
   if (army.empty()) throw InvalidArgument(fmt::format("{} is empty", what));
   return army;
-}
-
-model::CombatModelKind to_combat(const std::string& s) {
-  if (s == "sustained") return model::CombatModelKind::kSustained;
-  if (s == "decreased") return model::CombatModelKind::kDecreased;
-  if (s == "lanchester") return model::CombatModelKind::kLanchester;
-  throw InvalidArgument(fmt::format("combat model '{}': expected sustained, decreased or lanchester", s));
 }
 
 py::dict record_dict(const planner::GameRecord& g, int index) {
@@ -585,7 +563,7 @@ py::dict match(const std::vector<std::string>& scenarios, const std::string& a, 
   py::list records;
   for (std::size_t i = 0; i < r.records.size(); ++i) {
     py::dict rec = record_dict(r.records[i], static_cast<int>(i));
-    if (svg) rec["svg"] = planner::render_game_svg(*plan.graphs[(i / 2) % plan.graphs.size()], r.records[i], a, b);
+    if (svg) rec["svg"] = planner::render_game_svg(*plan.graphs[static_cast<std::size_t>(r.records[i].scenario_index)], r.records[i], a, b);
     records.append(rec);
   }
   d["records"] = records;
@@ -732,7 +710,7 @@ PYBIND11_MODULE(staralgo, m) {
 
   m.def("fight", [](const py::object& a, const py::object& b, const std::string& model, bool tanks_sieged) {
     model::FightOptions o;
-    o.model = to_combat(model);
+    o.model = model::parse_combat_model(model);
     o.damage.tanks_fight_sieged = tanks_sieged;
     const model::Army aa = to_army(a, "army a"), bb = to_army(b, "army b");
     model::FightOutcome r;

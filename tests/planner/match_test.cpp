@@ -71,8 +71,10 @@ TEST(Match, CappedGamesAreDeterministic) {
 TEST(Match, MatchesAlternateSidesAndSummarize) {
   const model::RegionGraph g = test::grid_graph();
   MatchPlan mp;
-  mp.scenarios = {lopsided(g)};
-  mp.graphs = {&g};
+  Scenario second = lopsided(g);
+  second.name = "lopsided-again";
+  mp.scenarios = {lopsided(g), second};
+  mp.graphs = {&g, &g};
   mp.games = 6;
   mp.jobs = 2;
   int calls = 0, last_reported = 0;
@@ -87,7 +89,11 @@ TEST(Match, MatchesAlternateSidesAndSummarize) {
   EXPECT_GE(calls, 1);
   EXPECT_EQ(last_reported, 6);
   EXPECT_EQ(r.a_wins + r.b_wins + r.draws, 6);
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(r.records[i].a_side, i % 2);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(r.records[i].a_side, i % 2);
+    EXPECT_EQ(r.records[i].scenario_index, (i / 2) % 2);  // pairs cycle through the scenarios
+    EXPECT_EQ(r.records[i].scenario, mp.scenarios[static_cast<std::size_t>(r.records[i].scenario_index)].name);
+  }
   EXPECT_EQ(r.records[0].winner, 0);  // the strong side attacking wins
   EXPECT_GE(r.score_a, r.ci95_low);
   EXPECT_LE(r.score_a, r.ci95_high);

@@ -15,8 +15,8 @@ namespace staralgo::mapping {
 inline constexpr int kWalkCellPx = 8;
 inline constexpr int kBuildTilePx = 32;
 /// Largest grid side accepted (walk cells). Brood War maps are at most 1024; 2048 leaves room
-/// for other games' grids and keeps an analysis near a second and under 100 MB (a 4096-cell
-/// side took up to 20 s and 420 MB).
+/// for other games' grids and keeps an analysis near a second and under 100 MB (docs/formats.md,
+/// bounds; the reliability issue measured up to 20 s and 420 MB for a 4096-cell side).
 inline constexpr int kMaxGridSide = 2048;
 
 /// A neutral unit of a BWAPI dump: mineral field (176-178), geyser (188) or other.

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string_view>
 
 #include "staralgo/core/types.h"
 #include "staralgo/model/damage_table.h"
@@ -30,6 +31,8 @@ enum class CombatModelKind : std::uint8_t { kSustained, kDecreased, kLanchester 
 enum class TargetOrder : std::uint8_t { kThreat, kLearnedPriority, kDestroyScore };
 
 const char* to_string(CombatModelKind k) noexcept;
+/// The model named `name` ("sustained", "decreased", "lanchester"); InvalidArgument otherwise.
+CombatModelKind parse_combat_model(std::string_view name);
 const char* to_string(TargetOrder t) noexcept;
 
 /// Knobs of the combat models.

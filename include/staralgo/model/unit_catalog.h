@@ -132,5 +132,7 @@ class UnitCatalog {
 
 const char* to_string(DamageType t) noexcept;
 const char* to_string(UnitSize s) noexcept;
+/// "Terran", "Zerg", "Protoss" or "Other", as the unit table names races.
+const char* to_string(Race r) noexcept;
 
 }  // namespace staralgo::model

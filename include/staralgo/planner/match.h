@@ -84,6 +84,7 @@ struct GameRecord {
   int winner = -1;                  ///< 0 = player A, 1 = player B, -1 = draw
   int a_side = 0;                   ///< the scenario side A played
   std::string scenario;
+  int scenario_index = 0;           ///< play_match: the scenario's index in MatchPlan::scenarios
   std::uint64_t seed = 0;
   Frame frames = 0;                 ///< frames played
   double balance_a = 0;             ///< destroy-score balance at the end, A's view, [-1, 1]

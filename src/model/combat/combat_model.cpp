@@ -24,6 +24,12 @@ const char* to_string(CombatModelKind k) noexcept {
   return "?";
 }
 
+CombatModelKind parse_combat_model(std::string_view name) {
+  for (auto k : {CombatModelKind::kSustained, CombatModelKind::kDecreased, CombatModelKind::kLanchester})
+    if (name == to_string(k)) return k;
+  throw InvalidArgument(fmt::format("unknown combat model '{}' (sustained, decreased or lanchester)", name));
+}
+
 const char* to_string(TargetOrder t) noexcept {
   switch (t) {
     case TargetOrder::kThreat: return "threat";
