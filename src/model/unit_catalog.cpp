@@ -126,6 +126,7 @@ UnitCatalog UnitCatalog::from_csv(std::string_view units_csv, std::string_view w
     u.air = read_weapon(t, r, "air_", weapon_upgrades);
     u.top_speed_px_per_frame = static_cast<float>(t.real(r, "top_speed_px_per_frame", true, 0));
     u.destroy_score = t.integer(r, "destroy_score", true, 0);
+    u.width_px = t.integer(r, "width_px", true, 0);
     u.mineral_price = t.integer(r, "mineral_price", true, 0);
     u.gas_price = t.integer(r, "gas_price", true, 0);
     u.supply_half = t.integer(r, "supply_required_half", true, 0);

@@ -1,6 +1,8 @@
 // Readable fights from the real tables that every combat model must agree with.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "staralgo/core/error.h"
 #include "staralgo/model/fight.h"
 #include "staralgo/model/forward_model.h"
@@ -135,6 +137,55 @@ TEST(UnitsFightAsNamed, TankModeFiresTheTankCannonUnlessThePlannerAssumesSiege) 
   EXPECT_TRUE(ModelParams{}.damage.tanks_fight_sieged);
   const DamageTable planning(cat(), {}, ModelParams{}.damage);
   EXPECT_EQ(planning.dpf(Player::kMax, tank, marine), planning.dpf(Player::kMax, siege, marine));
+}
+
+}  // namespace
+}  // namespace staralgo::model
+
+namespace staralgo::model {
+namespace {
+
+// Time for `attacker` (side 0) to kill `victims` units that do not fire back.
+float time_to_kill(const char* attacker, int attackers, const char* victim, int victims, CombatParams p) {
+  const DamageTable t(cat(), {});
+  const auto model = CombatModel::create(CombatModelKind::kDecreased, p);
+  CombatInput in;
+  in.table = &t;
+  in.side[0][0] = Combatant{0, cat().by_name(attacker).id, true, false, static_cast<float>(attackers),
+                            static_cast<float>(cat().by_name(attacker).max_pool())};
+  in.side[1][0] = Combatant{1, cat().by_name(victim).id, false, false, static_cast<float>(victims),
+                            static_cast<float>(cat().by_name(victim).max_pool())};
+  in.n = {1, 1};
+  model->prepare(in);
+  return model->simulate(in, 0).frames;
+}
+
+// Melee units walk to their next victim after each kill: four Zealots (speed 4 px/frame) cutting
+// down ten Marines (17 px wide) spend 17 / 4 = 4.25 frames per kill walking — ten kills, the
+// last needs no walk after it but the first volley saves none either — while Marines shooting
+// Zealots keep firing at the next unit in range.
+TEST(RetargetWalk, MeleeUnitsWalkToTheirNextVictimRangedUnitsDoNot) {
+  CombatParams off;
+  off.retarget_range_px = 0;
+  const float walking = time_to_kill("Protoss_Zealot", 4, "Terran_Marine", 10, {});
+  const float standing = time_to_kill("Protoss_Zealot", 4, "Terran_Marine", 10, off);
+  const float walk = static_cast<float>(cat().by_name("Terran_Marine").width_px) / cat().by_name("Protoss_Zealot").top_speed_px_per_frame;
+  EXPECT_GT(walk, 4.0f);
+  EXPECT_NEAR(walking - standing, 10 * walk, 1.5f * walk);
+  EXPECT_EQ(time_to_kill("Terran_Marine", 10, "Protoss_Zealot", 4, {}), time_to_kill("Terran_Marine", 10, "Protoss_Zealot", 4, off));
+  // A large group shares the walk: only the units around the victim (retarget_ring) stop.
+  const float crowd = time_to_kill("Protoss_Zealot", 24, "Terran_Marine", 10, {}) - time_to_kill("Protoss_Zealot", 24, "Terran_Marine", 10, off);
+  EXPECT_GT(crowd, 0.0f);
+  EXPECT_LT(crowd, 10 * walk * 0.5f);
+}
+
+TEST(RetargetWalk, BadParametersAreNamed) {
+  CombatParams p;
+  p.retarget_ring = 0;
+  EXPECT_THROW(CombatModel::create(CombatModelKind::kDecreased, p), InvalidArgument);
+  p = {};
+  p.retarget_range_px = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(CombatModel::create(CombatModelKind::kDecreased, p), InvalidArgument);
 }
 
 }  // namespace

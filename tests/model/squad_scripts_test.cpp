@@ -1,8 +1,11 @@
 // Squad scripts, the portfolio game, convoys and fights advanced in steps: what the portfolio
 // search stands on.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "model/model_fixture.h"
 #include "staralgo/core/error.h"
@@ -252,22 +255,26 @@ TEST(Convoy, GroupsSentTogetherArriveTogether) {
 
 // A fight advanced in steps of any size ends as it does when advanced at once: the approach
 // delay a group has served is kept from one step to the next (melee units facing a longer
-// range used to restart it every step and never fire).
+// range used to restart it every step and never fire), and the wound on a group's front unit
+// survives the step (it used to be spread over the group's average, postponing every death:
+// over 300 such fights survivors differed by 1.0-2.3 units on average and 6-17 winners
+// flipped; now 0.02-0.3 and 0-2).
 TEST(SteppedFights, HaveTheWinnerOfTheFightAdvancedAtOnce) {
   ModelFixture f;
   const char* kinds[] = {"Protoss_Zealot", "Protoss_Dragoon", "Zerg_Zergling", "Zerg_Hydralisk", "Terran_Marine",
                          "Terran_Firebat", "Terran_Vulture", "Zerg_Sunken_Colony"};
   Rng rng(11, 0);
-  for (int trial = 0; trial < 60; ++trial) {
+  constexpr int kTrials = 100;
+  int drift = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
     GameState s;
     s.set_frame(1000);
-    for (Player p : {Player::kMax, Player::kMin}) {
-      const int groups = 1;  // one group a side: counts rounded per step make mixed fights drift (see the note)
+    const int groups = 1 + trial % 2;  // one or two types a side
+    for (Player p : {Player::kMax, Player::kMin})
       for (int k = 0; k < groups; ++k) {
         const char* t = kinds[rng.below(p == Player::kMax ? 7 : 8)];
         f.add(s, p, t, 1 + static_cast<int>(rng.below(12)), 5);
       }
-    }
     f.fm->normalize_root(s);
     for (Group& g : s.groups())
       if (!g.is_building()) g.order = Order::kIdle, g.end = kFrameNever / 2;  // nobody decides: the fight runs
@@ -276,14 +283,19 @@ TEST(SteppedFights, HaveTheWinnerOfTheFightAdvancedAtOnce) {
     const Frame limit = s.frame() + 1500;
     f.fm->advance(once, limit);
     while (stepped.frame() < limit && !f.fm->terminal(stepped)) f.fm->advance(stepped, std::min(limit, stepped.frame() + step));
-    auto units = [](const GameState& st, Player p) { return st.unit_count(p); };
-    const int a0 = units(once, Player::kMax), b0 = units(once, Player::kMin);
-    const int a1 = units(stepped, Player::kMax), b1 = units(stepped, Player::kMin);
-    // The same winner (before served delays, melee facing range lost in small steps). Survivor
-    // counts still drift by a few units: each step rounds counts and re-averages hit points.
-    EXPECT_EQ(a0 > 0, a1 > 0) << "trial " << trial << " step " << step;
-    EXPECT_EQ(b0 > 0, b1 > 0) << "trial " << trial << " step " << step;
+    const int a0 = once.unit_count(Player::kMax), b0 = once.unit_count(Player::kMin);
+    const int a1 = stepped.unit_count(Player::kMax), b1 = stepped.unit_count(Player::kMin);
+    std::string fight;
+    for (const Group& g : s.groups()) fight += UnitCatalog::standard().type(g.type).name + " x" + std::to_string(g.count) + "; ";
+    const std::string why = fmt::format("trial {} step {}: {}at once {}/{}, stepped {}/{}", trial, step, fight, a0, b0, a1, b1);
+    EXPECT_EQ(a0 > 0, a1 > 0) << why;
+    EXPECT_EQ(b0 > 0, b1 > 0) << why;
+    // Survivors may differ by a unit where merged groups re-average their pools.
+    EXPECT_LE(std::abs(a0 - a1), 4) << why;
+    EXPECT_LE(std::abs(b0 - b1), 4) << why;
+    drift += std::abs(a0 - a1) + std::abs(b0 - b1);
   }
+  EXPECT_LE(drift, kTrials / 4) << "survivors drift by " << drift << " units over " << kTrials << " fights";
 }
 
 // A group fires its first volley once per fight, however the fight is cut into steps: three

@@ -45,6 +45,13 @@ struct CombatParams {
   /// rate (Decreased DPF only; false: the original's smooth rate from the start, so every kill
   /// came one cooldown late).
   bool first_volley = true;
+  /// Short-range attackers walk to their next target after each kill (Decreased DPF only): a
+  /// group whose weapon reaches at most `retarget_range_px` (melee units and Firebats) stops
+  /// firing for (the dead unit's width / its speed) × its share of the kill — the units that
+  /// stood around the victim (at most `retarget_ring`, all when fewer) over the group. 0 range
+  /// turns it off. Units with reach keep firing at the next unit in range.
+  float retarget_range_px = 32.0f;
+  float retarget_ring = 6.0f;
   /// Extra units hit by one splash attack per additional unit in the target group, times 0..1.
   /// 0 turns splash off (SparCraft's rules); Brood War's clumped armies sit near 0.25.
   float splash_weight = 0.0f;

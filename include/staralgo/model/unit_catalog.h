@@ -53,6 +53,7 @@ struct UnitType {
   Weapon ground;  ///< as the unit fights (Bunker = 4 Marines, Reaver = Scarabs, Carrier = 8 Interceptors)
   Weapon air;
   float top_speed_px_per_frame = 0.0f;
+  int width_px = 0;             ///< footprint width (the unit's dimensions box)
   int destroy_score = 0;
   int mineral_price = 0;
   int gas_price = 0;

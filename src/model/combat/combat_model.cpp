@@ -42,6 +42,10 @@ const char* to_string(TargetOrder t) noexcept {
 void CombatParams::validate() const {
   if (!(splash_weight >= 0.0f && splash_weight <= 1.0f))
     throw InvalidArgument(fmt::format("CombatParams.splash_weight = {} is outside [0, 1]", splash_weight));
+  if (!(retarget_range_px >= 0.0f && retarget_range_px <= 1024.0f))
+    throw InvalidArgument(fmt::format("CombatParams.retarget_range_px = {} is outside [0, 1024]", retarget_range_px));
+  if (!(retarget_ring >= 1.0f && retarget_ring <= 1000.0f))
+    throw InvalidArgument(fmt::format("CombatParams.retarget_ring = {} is outside [1, 1000]", retarget_ring));
   if (max_frames <= 0) throw InvalidArgument(fmt::format("CombatParams.max_frames = {} must be positive", max_frames));
 }
 

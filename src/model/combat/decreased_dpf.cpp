@@ -3,6 +3,9 @@
 // group's front unit; the next event is the earliest unit death (or a group starting to fire
 // after closing the range gap); after each death the rates are recomputed.
 //
+// Short-range groups (melee, Firebats) pause after each kill to walk to the next target
+// (CombatParams::retarget_range_px), as units that must touch their victim do.
+//
 // Fixes against the original (docs/algorithms.md, "Combat models"): the elapsed time per step is the time to the
 // *first* death, the frame budget is never overrun, damage on front units is kept (folded into
 // the group's average when the call returns), units that cannot hit the current target pick
@@ -31,6 +34,43 @@ class DecreasedDpf final : public CombatModel {
     return splashes ? 1.0f + params_.splash_weight * std::min(t.count - 1.0f, 3.0f) : 1.0f;
   }
 
+  // Short-range groups walk to their next victim after each kill: the walk (the victim's width
+  // over the attacker's speed, for the share of the group that stood around it) is folded into
+  // the rate as a duty cycle — kill time / (kill time + walk) — so the rule has no memory and a
+  // fight cut into steps loses nothing at the cuts.
+  float walking_rate(const CombatInput& in, int s, const Combatant& a, const Combatant& victim, float rate) const noexcept {
+    if (params_.retarget_range_px <= 0 || rate <= 0) return rate;
+    if (in.table->range_px(static_cast<Player>(s), a.type, victim.type) > params_.retarget_range_px) return rate;
+    const UnitType& v = in.table->catalog().type(victim.type);
+    const float speed = in.table->speed(static_cast<Player>(s), a.type);
+    if (v.width_px <= 0 || speed <= 0) return rate;
+    const float walk = static_cast<float>(v.width_px) / speed * std::min(1.0f, params_.retarget_ring / a.count);
+    // The kill time of a fresh victim, not of the wounded average: a fight advanced in small
+    // steps spreads its damage over the group's average, which must not slow the duty cycle.
+    const float pool = static_cast<float>(std::max(1, v.max_pool()));
+    return rate * pool / (pool + rate * walk);
+  }
+
+  // Damage in this model lands on each group's front unit; a call ends by folding that wound
+  // into the group's average pool, so the next call (the forward model advances fights in
+  // steps) would otherwise hand the front unit the average and postpone every death — the
+  // group would fight at full strength longer the finer the steps. A group whose missing pool
+  // fits in one unit is therefore read back as whole units plus that wounded front unit; a
+  // group more hurt than that (a snapshot of wounded units) keeps its average.
+  static void concentrate_wounds(CombatInput& in) noexcept {
+    for (int s = 0; s < 2; ++s)
+      for (int i = 0; i < in.n[s]; ++i) {
+        Combatant& c = in.side[s][i];
+        if (c.count < 1 || c.front_damage > 0) continue;
+        const float full = static_cast<float>(std::max(1, in.table->catalog().type(c.type).max_pool()));
+        const float missing = (full - c.hp) * c.count;
+        if (missing > 0 && missing < full) {
+          c.hp = full;
+          c.front_damage = missing;
+        }
+      }
+  }
+
   CombatResult simulate(CombatInput& in, float frames) const noexcept override {
     const float limit = frames > 0 ? frames : static_cast<float>(params_.max_frames);
     constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -41,6 +81,7 @@ class DecreasedDpf final : public CombatModel {
     for (int s = 0; s < 2; ++s)
       for (int j = 0; j < in.n[s]; ++j) volley[s][j] = 0;
     bool any_volley = false;
+    concentrate_wounds(in);
     // Guard against pathological loops: every step kills a unit or activates a group.
     for (int step = 0; step < 100000; ++step) {
       if (in.alive(0) <= 0 || in.alive(1) <= 0) {
@@ -83,7 +124,7 @@ class DecreasedDpf final : public CombatModel {
             a.volley = false;
             any_volley = true;
           }
-          rate[o][target] += a.count * d * mult;
+          rate[o][target] += walking_rate(in, s, a, in.side[o][target], a.count * d * mult);
         }
       }
       if (any_volley) {
