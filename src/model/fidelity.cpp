@@ -50,12 +50,13 @@ std::vector<FidelityPredictor> standard_fidelity_predictors() {
   naive.options.damage.per_hit_rules = false;
   out.push_back(naive);
   FidelityPredictor original;
-  original.name = "original rules (decreased, no armour, learned order, no range, no volley, tanks siege)";
+  original.name = "original rules (decreased, no armour, learned order, no range, no volley, no walk, tanks siege)";
   original.options.model = CombatModelKind::kDecreased;
   original.options.damage.per_hit_rules = false;
   original.options.combat.target_order = TargetOrder::kLearnedPriority;
   original.options.combat.model_range = false;
   original.options.combat.first_volley = false;
+  original.options.combat.retarget_range_px = 0;  // nor the walk to the next victim
   original.options.damage.tanks_fight_sieged = true;  // the original assumed tanks siege
   out.push_back(original);
   for (auto k : {CombatModelKind::kSustained, CombatModelKind::kDecreased, CombatModelKind::kLanchester}) {
