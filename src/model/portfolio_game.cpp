@@ -89,6 +89,38 @@ void PortfolioGame::most_probable(const State& s, const Moves& m, Move& out) con
   decode(m, static_cast<std::uint64_t>(o >= 0 ? o : 0), out);
 }
 
+void PortfolioGame::summarize(const State& s, const Moves& m, ChoiceSummary& out) const noexcept {
+  out.player = m.player;
+  out.has_squad = m.squad.n > 0;
+  out.n = static_cast<std::uint8_t>(m.n);
+  out.keep_pick = static_cast<std::int8_t>(m.squad.n > 0 ? option_of(m, playout_script(s, m.squad)) : -1);
+  out.probable_pick = static_cast<std::int8_t>(m.squad.n > 0 ? option_of(m, static_cast<Script>(s.group(m.squad.members[0]).script)) : -1);
+  for (int o = 0; o < kScriptCount; ++o) out.option[o] = o < m.n ? m.option[o] : ScriptOption{};
+  if (m.n == 0) out.option[0] = m.option[0];  // decode(m, 0) reads it
+}
+
+void PortfolioGame::sample_uniform(const ChoiceSummary& c, Rng& rng, Move& out) const noexcept {
+  const std::uint8_t pick = c.n > 0 ? static_cast<std::uint8_t>(rng.below(c.n)) : 0;
+  out.pick = pick;
+  out.option = c.option[pick];
+}
+
+void PortfolioGame::sample_policy(const ChoiceSummary& c, Rng& rng, Move& out) const noexcept {
+  const double keep = c.player == Player::kMin ? params_.keep_opponent : params_.keep;
+  if (c.has_squad && rng.uniform() < keep && c.keep_pick >= 0) {
+    out.pick = static_cast<std::uint8_t>(c.keep_pick);
+    out.option = c.option[c.keep_pick];
+    return;
+  }
+  sample_uniform(c, rng, out);
+}
+
+void PortfolioGame::most_probable(const ChoiceSummary& c, Move& out) const noexcept {
+  const std::uint8_t pick = c.probable_pick >= 0 ? static_cast<std::uint8_t>(c.probable_pick) : 0;
+  out.pick = pick;
+  out.option = c.option[pick];
+}
+
 void PortfolioGame::apply(State& s, const Moves& m, const Move& mv) const noexcept {
   if (m.n == 0 || mv.pick >= m.n) return;
   Scratch<GroupAction, kMaxGroups> acts;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -20,6 +21,18 @@
 
 namespace staralgo::search {
 
+namespace detail {
+template <class G>
+struct SummaryOf {
+  struct type {};  // the game keeps no choice summary
+};
+template <class G>
+  requires HasChoiceSummary<G>
+struct SummaryOf<G> {
+  using type = typename G::ChoiceSummary;
+};
+}  // namespace detail
+
 template <class G>
 struct Mctscd<G>::Impl {
   static constexpr int kMaxWorkers = 16;
@@ -27,12 +40,16 @@ struct Mctscd<G>::Impl {
   using State = typename G::State;
   using Moves = typename G::Moves;
   using Move = typename G::Move;
+  using Summary = typename detail::SummaryOf<G>::type;
+  static constexpr bool kSummaries = HasChoiceSummary<G>;
+  static constexpr std::size_t kSummaryBytes = kSummaries ? sizeof(Summary) : 0;
 
   struct Worker {
     Rng rng;
     State state, scratch;
     Moves moves;
     Move move;
+    Summary summary;
     std::uint32_t path[kMaxPath];
     std::uint64_t iterations = 0, playouts = 0;
     int max_depth = 0;
@@ -77,7 +94,7 @@ struct Mctscd<G>::Impl {
   std::uint32_t make_node(int w, const State& s, const Move* mv, Player player, int depth) noexcept {
     const std::size_t ms = mv ? game.move_bytes(*mv) : 0, ss = game.state_bytes(s);
     NodeData* d = nullptr;
-    const std::uint32_t h = pools[w]->allocate(ms + ss, d);
+    const std::uint32_t h = pools[w]->allocate(ms + ss + kSummaryBytes, d);
     if (h == kNullNode) return kNullNode;
     auto* bytes = const_cast<unsigned char*>(d->bytes);
     if (mv) {
@@ -157,6 +174,29 @@ struct Mctscd<G>::Impl {
     return best;
   }
 
+  // The choice summary of node `h` into `out` when one is stored (lock-free: the first worker to
+  // compute the node's moves writes it once; readers see it only when complete).
+  bool load_summary(std::uint32_t h, Summary& out) noexcept
+    requires kSummaries
+  {
+    NodeData& d = data(h);
+    if (d.summary_state.load(std::memory_order_acquire) != NodeData::kSummaryReady) return false;
+    std::memcpy(&out, d.summary(), sizeof(Summary));
+    return true;
+  }
+  // Stores the summary of ws.moves (the choices at `h`, whose state is ws.state) unless another
+  // worker has or is.
+  void store_summary(std::uint32_t h, Worker& ws) noexcept
+    requires kSummaries
+  {
+    NodeData& d = data(h);
+    std::uint8_t expected = NodeData::kSummaryEmpty;
+    if (!d.summary_state.compare_exchange_strong(expected, NodeData::kSummaryWriting, std::memory_order_acquire)) return;
+    game.summarize(ws.state, ws.moves, ws.summary);
+    std::memcpy(const_cast<unsigned char*>(d.summary()), &ws.summary, sizeof(Summary));
+    d.summary_state.store(NodeData::kSummaryReady, std::memory_order_release);
+  }
+
   // The tree policy at `h` (its state in ws.state): an existing or new child, or kNullNode.
   std::uint32_t select(int w, std::uint32_t h, Worker& ws) noexcept {
     Node& n = node(h);
@@ -166,7 +206,21 @@ struct Mctscd<G>::Impl {
       case TreePolicy::kEpsilonGreedy: {
         const bool informed = params.tree_policy == TreePolicy::kInformedEpsilonGreedy;
         if (first == kNullNode || ws.rng.uniform() < params.epsilon) {
+          if constexpr (kSummaries) {
+            if (load_summary(h, ws.summary)) {
+              // The node's choices are known: draw from them, and compute the moves only to
+              // expand a move that has no child yet.
+              if (first == kNullNode && informed) game.most_probable(ws.summary, ws.move);
+              else if (informed) game.sample_policy(ws.summary, ws.rng, ws.move);
+              else game.sample_uniform(ws.summary, ws.rng, ws.move);
+              if (const std::uint32_t c = find_child(h, game.move_hash(ws.move)); c != kNullNode) return c;
+              game.moves(ws.state, n.player, ws.moves);
+              if (const std::uint32_t c = expand(w, h, ws); c != kNullNode) return c;
+              return best_child(h, false);
+            }
+          }
           game.moves(ws.state, n.player, ws.moves);
+          if constexpr (kSummaries) store_summary(h, ws);
           if (first == kNullNode && informed) game.most_probable(ws.state, ws.moves, ws.move);
           else if (informed) game.sample_policy(ws.state, ws.moves, ws.rng, ws.move);
           else game.sample_uniform(ws.moves, ws.rng, ws.move);
@@ -180,7 +234,26 @@ struct Mctscd<G>::Impl {
         const double allowed = std::ceil(params.pw_c * std::pow(visits, params.pw_alpha));
         const int children = n.n_children.load(std::memory_order_relaxed);
         if (children < allowed) {
+          if constexpr (kSummaries) {
+            if (load_summary(h, ws.summary)) {
+              // The node's choices are known: no moves() unless a new child is drawn.
+              if (static_cast<std::uint64_t>(children) < game.move_count(ws.summary)) {
+                for (int attempt = 0; attempt < 8; ++attempt) {
+                  if (attempt < 4) game.sample_policy(ws.summary, ws.rng, ws.move);
+                  else game.sample_uniform(ws.summary, ws.rng, ws.move);
+                  if (find_child(h, game.move_hash(ws.move)) == kNullNode) {
+                    game.moves(ws.state, n.player, ws.moves);
+                    const std::uint32_t c = expand(w, h, ws);
+                    if (c != kNullNode) return c;
+                    break;
+                  }
+                }
+              }
+              return best_child(h, true);
+            }
+          }
           game.moves(ws.state, n.player, ws.moves);
+          if constexpr (kSummaries) store_summary(h, ws);
           if (static_cast<std::uint64_t>(children) < game.move_count(ws.moves)) {
             // A move not tried yet: prior samples first, then uniform ones.
             for (int attempt = 0; attempt < 8; ++attempt) {
@@ -367,7 +440,7 @@ struct Mctscd<G>::Impl {
       // The matched node takes the observed state; its children stay, as approximations.
       NodeData& d = data(new_roots[t]);
       const std::size_t ss = game.state_bytes(root);
-      unsigned char* bytes = pool_of(new_roots[t]).bytes(d.move_size + ss);
+      unsigned char* bytes = pool_of(new_roots[t]).bytes(d.move_size + ss + kSummaryBytes);
       if (!bytes) {
         reuse = false;
         break;
@@ -376,6 +449,7 @@ struct Mctscd<G>::Impl {
       game.store_state(root, bytes + d.move_size);
       d.bytes = bytes;
       d.state_size = static_cast<std::uint32_t>(ss);
+      d.summary_state.store(NodeData::kSummaryEmpty, std::memory_order_relaxed);  // new state, new choices
       // Reused nodes: the whole pool when the old root itself matched (the usual case between
       // frames and async slices); else the matched subtree, counted up to a bound so that a
       // huge tree cannot eat the budget (the count is then a lower bound).

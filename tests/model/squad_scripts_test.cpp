@@ -13,6 +13,7 @@
 #include "staralgo/model/evaluation.h"
 #include "staralgo/model/portfolio_game.h"
 #include "staralgo/model/squad_scripts.h"
+#include "staralgo/search/game.h"
 
 namespace staralgo::model {
 namespace {
@@ -226,6 +227,57 @@ TEST(PortfolioGame, PlayoutsKeepScriptsAndInferTheOpponent) {
     game.sample_policy(s, ch, rng, mv);
     EXPECT_EQ(mv.pick, adv);
   }
+}
+
+// The tree policy's cached summary of a node's choices draws exactly what the choices do, with
+// the same random numbers (search/game.h, HasChoiceSummary): along random playouts of both
+// sides, every decision point compared under the three draws.
+TEST(PortfolioGame, TheChoiceSummaryDrawsWhatTheChoicesDraw) {
+  static_assert(search::HasChoiceSummary<PortfolioGame>);
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  PortfolioParams pp;
+  pp.keep_opponent = 0.6;
+  PortfolioGame game(*f.fm, eval, pp);
+  Rng walk(17, 0);
+  int compared = 0;
+  for (int game_no = 0; game_no < 10; ++game_no) {
+    GameState s = f.typical();
+    game.infer_scripts(s, Player::kMin);
+    for (int step = 0; step < 60 && !game.terminal(s); ++step) {
+      const Player p = game.to_move(s);
+      if (p == Player::kNone) {
+        game.advance(s, s.frame() + 2000);
+        continue;
+      }
+      SquadChoices ch;
+      game.moves(s, p, ch);
+      ChoiceSummary sum;
+      game.summarize(s, ch, sum);
+      EXPECT_EQ(game.move_count(sum), game.move_count(ch));
+      ScriptMove a, b;
+      game.most_probable(s, ch, a);
+      game.most_probable(sum, b);
+      EXPECT_EQ(a.pick, b.pick);
+      EXPECT_TRUE(a == b);
+      for (int draw = 0; draw < 8; ++draw) {
+        Rng r1(100 + static_cast<std::uint64_t>(draw), 0), r2 = r1;
+        game.sample_policy(s, ch, r1, a);
+        game.sample_policy(sum, r2, b);
+        EXPECT_EQ(a.pick, b.pick);
+        EXPECT_TRUE(a == b);
+        game.sample_uniform(ch, r1, a);
+        game.sample_uniform(sum, r2, b);
+        EXPECT_EQ(a.pick, b.pick);
+        EXPECT_EQ(r1.next(), r2.next());  // the same random numbers consumed
+      }
+      ++compared;
+      ScriptMove mv;
+      game.sample_uniform(ch, walk, mv);
+      game.apply(s, ch, mv);
+    }
+  }
+  EXPECT_GT(compared, 100);
 }
 
 TEST(Convoy, GroupsSentTogetherArriveTogether) {

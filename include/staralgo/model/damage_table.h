@@ -56,12 +56,15 @@ class DamageTable {
   const DamageOptions& options() const noexcept { return options_; }
 
  private:
+  float upgraded_range(Player attacker_player, UnitTypeId attacker, UnitTypeId target) const noexcept;
+
   const UnitCatalog* catalog_;
   std::array<Upgrades, 2> upgrades_;
   DamageOptions options_;
   std::array<int, kMaxUnitTypes> dense_{};
   int n_ = 0;
   std::array<std::vector<float>, 2> dpf_;
+  std::array<std::vector<float>, 2> range_;  ///< range_px of the dense pairs (the search asks per fight step)
   std::array<std::array<float, kMaxUnitTypes>, 2> speed_{};
 };
 

@@ -44,6 +44,17 @@ struct ScriptMove {
   }
 };
 
+/// What the tree policy needs of one node's choices (search/game.h, HasChoiceSummary): the
+/// options, and which of them the squad's script stands for.
+struct ChoiceSummary {
+  Player player = Player::kNone;
+  bool has_squad = false;
+  std::uint8_t n = 0;
+  std::int8_t keep_pick = -1;      ///< the option of the script the squad follows in playouts
+  std::int8_t probable_pick = -1;  ///< the option of the squad's own script (most_probable)
+  ScriptOption option[kScriptCount];
+};
+
 struct PortfolioParams {
   ScriptParams scripts;
   double keep = 0.8;  ///< playouts: probability that a ready squad of kMax keeps its script
@@ -65,6 +76,7 @@ class PortfolioGame {
   using State = GameState;
   using Moves = SquadChoices;
   using Move = ScriptMove;
+  using ChoiceSummary = model::ChoiceSummary;
 
   /// The model and evaluation must outlive the game.
   PortfolioGame(const ForwardModel& model, const Evaluation& eval, PortfolioParams params = {});
@@ -89,6 +101,12 @@ class PortfolioGame {
   void playout_step(State& s, Player p, Moves& buf, Rng& rng) const noexcept;
   /// The squad's current script when it is offered, else hold.
   void most_probable(const State& s, const Moves& m, Move& out) const noexcept;
+  /// The same draws from a node's stored summary of `m` (search/game.h, HasChoiceSummary).
+  void summarize(const State& s, const Moves& m, ChoiceSummary& out) const noexcept;
+  void sample_policy(const ChoiceSummary& c, Rng& rng, Move& out) const noexcept;
+  void sample_uniform(const ChoiceSummary& c, Rng& rng, Move& out) const noexcept;
+  void most_probable(const ChoiceSummary& c, Move& out) const noexcept;
+  std::uint64_t move_count(const ChoiceSummary& c) const noexcept { return c.n; }
   void apply(State& s, const Moves& m, const Move& mv) const noexcept;
   double value(const State& s) const noexcept { return base_.value(s); }
   std::uint64_t move_hash(const Move& m) const noexcept { return m.hash(); }

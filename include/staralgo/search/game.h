@@ -16,6 +16,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "staralgo/core/rng.h"
 #include "staralgo/core/types.h"
@@ -56,5 +57,22 @@ template <class G>
 concept HasPlayoutStep = requires(const G& g, typename G::State& s, typename G::Moves& ms, Rng& rng) {
   g.playout_step(s, Player::kMax, ms, rng);
 };
+
+/// Optional cache of one node's choices for the tree policy: a small trivially copyable
+/// `G::ChoiceSummary` made from a node's moves(), from which a move is drawn with the same
+/// distribution and the same random numbers as from the moves themselves. The search keeps it
+/// in the node the first time it computes the node's moves, so a descent that draws a move
+/// already expanded does not compute them again (moves() is only needed to expand a new child).
+template <class G>
+concept HasChoiceSummary = std::is_trivially_copyable_v<typename G::ChoiceSummary> &&
+                           requires(const G& g, const typename G::State& cs, const typename G::Moves& cms,
+                                    typename G::ChoiceSummary& c, const typename G::ChoiceSummary& cc, Rng& rng,
+                                    typename G::Move& m) {
+                             g.summarize(cs, cms, c);
+                             { g.move_count(cc) } -> std::same_as<std::uint64_t>;
+                             g.sample_policy(cc, rng, m);
+                             g.sample_uniform(cc, rng, m);
+                             g.most_probable(cc, m);
+                           };
 
 }  // namespace staralgo::search

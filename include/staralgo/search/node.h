@@ -54,9 +54,16 @@ struct NodeData {
   const unsigned char* bytes = nullptr;  ///< move bytes, then state bytes
   std::uint32_t state_size = 0;
   std::uint16_t move_size = 0;
+  /// The node's choice summary (search/game.h, HasChoiceSummary), stored after the state:
+  /// kSummaryEmpty, kSummaryWriting (one worker is writing it), kSummaryReady.
+  std::atomic<std::uint8_t> summary_state{0};
+  static constexpr std::uint8_t kSummaryEmpty = 0, kSummaryWriting = 1, kSummaryReady = 2;
   const unsigned char* move() const noexcept { return bytes; }
   const unsigned char* state() const noexcept { return bytes + move_size; }
+  const unsigned char* summary() const noexcept { return bytes + move_size + state_size; }
 };
+
+static_assert(sizeof(NodeData) <= 32, "node data stays within 32 bytes");
 
 class NodePool {
  public:

@@ -29,6 +29,7 @@ DamageTable::DamageTable(const UnitCatalog& catalog, const std::array<Upgrades, 
     if (catalog.type(id).is_plannable) dense_[id] = n_++;
   for (int p = 0; p < 2; ++p) {
     dpf_[p].assign(static_cast<std::size_t>(n_) * n_, 0.0f);
+    range_[p].assign(static_cast<std::size_t>(n_) * n_, 0.0f);
     const Upgrades& mine = upgrades_[p];
     const Upgrades& theirs = upgrades_[1 - p];
     for (UnitTypeId aid : catalog.ids()) {
@@ -39,6 +40,7 @@ DamageTable::DamageTable(const UnitCatalog& catalog, const std::array<Upgrades, 
         const UnitType& target = catalog.type(tid);
         const Weapon* w = weapon(aid, tid);
         if (!w) continue;
+        range_[p][static_cast<std::size_t>(dense_[aid]) * n_ + dense_[tid]] = upgraded_range(static_cast<Player>(p), aid, tid);
         const int wl = mine[w->upgrade];
         float value;
         if (!options_.per_hit_rules) {
@@ -84,6 +86,12 @@ const Weapon* DamageTable::weapon(UnitTypeId attacker, UnitTypeId target) const 
 }
 
 float DamageTable::range_px(Player p, UnitTypeId attacker, UnitTypeId target) const noexcept {
+  const int a = dense_[attacker], t = dense_[target];
+  if (a >= 0 && t >= 0) return range_[index_of(p)][static_cast<std::size_t>(a) * n_ + t];
+  return upgraded_range(p, attacker, target);
+}
+
+float DamageTable::upgraded_range(Player p, UnitTypeId attacker, UnitTypeId target) const noexcept {
   const Weapon* w = weapon(attacker, target);
   if (!w) return 0.0f;
   float r = static_cast<float>(w->max_range_px);
