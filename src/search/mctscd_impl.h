@@ -280,9 +280,12 @@ struct Mctscd<G>::Impl {
       // Every loop step, whichever branch it takes (a check placed after apply() alone was once
       // skipped for whole playouts); the stopper decides when the clock is actually read.
       if (stopper.check(w == 0)) return false;
-      if (game.terminal(s) || game.frame(s) >= limit_frame) break;
+      if (game.frame(s) >= limit_frame) break;
+      // A player to move means the game is not over (to_move answers kNone in a terminal
+      // state), so terminal() — another scan — is asked only when nobody may move.
       const Player p = game.to_move(s);
       if (p == Player::kNone) {
+        if (game.terminal(s)) break;
         game.advance(s, limit_frame);
         continue;
       }
