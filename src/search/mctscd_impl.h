@@ -176,9 +176,11 @@ struct Mctscd<G>::Impl {
 
   // The choice summary of node `h` into `out` when one is stored (lock-free: the first worker to
   // compute the node's moves writes it once; readers see it only when complete).
-  bool load_summary(std::uint32_t h, Summary& out) noexcept
-    requires kSummaries
-  {
+  // (Member templates, so that an explicit instantiation for a game without summaries does not
+  // instantiate them; clang 14 does not skip constrained non-template members there.)
+  template <class Game = G>
+    requires HasChoiceSummary<Game>
+  bool load_summary(std::uint32_t h, Summary& out) noexcept {
     NodeData& d = data(h);
     if (d.summary_state.load(std::memory_order_acquire) != NodeData::kSummaryReady) return false;
     std::memcpy(&out, d.summary(), sizeof(Summary));
@@ -186,9 +188,9 @@ struct Mctscd<G>::Impl {
   }
   // Stores the summary of ws.moves (the choices at `h`, whose state is ws.state) unless another
   // worker has or is.
-  void store_summary(std::uint32_t h, Worker& ws) noexcept
-    requires kSummaries
-  {
+  template <class Game = G>
+    requires HasChoiceSummary<Game>
+  void store_summary(std::uint32_t h, Worker& ws) noexcept {
     NodeData& d = data(h);
     std::uint8_t expected = NodeData::kSummaryEmpty;
     if (!d.summary_state.compare_exchange_strong(expected, NodeData::kSummaryWriting, std::memory_order_acquire)) return;
