@@ -199,6 +199,45 @@ struct Mctscd<G>::Impl {
     d.summary_state.store(NodeData::kSummaryReady, std::memory_order_release);
   }
 
+  // The choices at `h` (its state in ws.state) for the tree policy: true when they come from
+  // the node's summary (ws.summary; ws.moves not computed), false when computed into ws.moves
+  // (and summarized into the node for later visits).
+  bool choices_at(std::uint32_t h, Player p, Worker& ws) noexcept {
+    if constexpr (kSummaries)
+      if (load_summary(h, ws.summary)) return true;
+    game.moves(ws.state, p, ws.moves);
+    if constexpr (kSummaries) store_summary(h, ws);
+    return false;
+  }
+  std::uint64_t choice_count(const Worker& ws, bool summarized) const noexcept {
+    if constexpr (kSummaries)
+      if (summarized) return game.move_count(ws.summary);
+    return game.move_count(ws.moves);
+  }
+  enum class Draw { kMostProbable, kPolicy, kUniform };
+  // Draws ws.move from the choices choices_at() gave (the same draw either way).
+  void draw(Worker& ws, bool summarized, Draw d) noexcept {
+    if constexpr (kSummaries)
+      if (summarized) {
+        if (d == Draw::kMostProbable) game.most_probable(ws.summary, ws.move);
+        else if (d == Draw::kPolicy) game.sample_policy(ws.summary, ws.rng, ws.move);
+        else game.sample_uniform(ws.summary, ws.rng, ws.move);
+        return;
+      }
+    if (d == Draw::kMostProbable) game.most_probable(ws.state, ws.moves, ws.move);
+    else if (d == Draw::kPolicy) game.sample_policy(ws.state, ws.moves, ws.rng, ws.move);
+    else game.sample_uniform(ws.moves, ws.rng, ws.move);
+  }
+  // Expands ws.move at `h` unless it is a child already; a move drawn from a summary needs the
+  // node's moves computed first (expand applies them).
+  std::uint32_t expand_drawn(int w, std::uint32_t h, Worker& ws, bool summarized) noexcept {
+    if (summarized) {
+      if (const std::uint32_t c = find_child(h, game.move_hash(ws.move)); c != kNullNode) return c;
+      game.moves(ws.state, node(h).player, ws.moves);
+    }
+    return expand(w, h, ws);
+  }
+
   // The tree policy at `h` (its state in ws.state): an existing or new child, or kNullNode.
   std::uint32_t select(int w, std::uint32_t h, Worker& ws) noexcept {
     Node& n = node(h);
@@ -208,26 +247,9 @@ struct Mctscd<G>::Impl {
       case TreePolicy::kEpsilonGreedy: {
         const bool informed = params.tree_policy == TreePolicy::kInformedEpsilonGreedy;
         if (first == kNullNode || ws.rng.uniform() < params.epsilon) {
-          if constexpr (kSummaries) {
-            if (load_summary(h, ws.summary)) {
-              // The node's choices are known: draw from them, and compute the moves only to
-              // expand a move that has no child yet.
-              if (first == kNullNode && informed) game.most_probable(ws.summary, ws.move);
-              else if (informed) game.sample_policy(ws.summary, ws.rng, ws.move);
-              else game.sample_uniform(ws.summary, ws.rng, ws.move);
-              if (const std::uint32_t c = find_child(h, game.move_hash(ws.move)); c != kNullNode) return c;
-              game.moves(ws.state, n.player, ws.moves);
-              if (const std::uint32_t c = expand(w, h, ws); c != kNullNode) return c;
-              return best_child(h, false);
-            }
-          }
-          game.moves(ws.state, n.player, ws.moves);
-          if constexpr (kSummaries) store_summary(h, ws);
-          if (first == kNullNode && informed) game.most_probable(ws.state, ws.moves, ws.move);
-          else if (informed) game.sample_policy(ws.state, ws.moves, ws.rng, ws.move);
-          else game.sample_uniform(ws.moves, ws.rng, ws.move);
-          const std::uint32_t c = expand(w, h, ws);
-          if (c != kNullNode) return c;
+          const bool summarized = choices_at(h, n.player, ws);
+          draw(ws, summarized, first == kNullNode && informed ? Draw::kMostProbable : informed ? Draw::kPolicy : Draw::kUniform);
+          if (const std::uint32_t c = expand_drawn(w, h, ws, summarized); c != kNullNode) return c;
         }
         return best_child(h, false);
       }
@@ -236,33 +258,13 @@ struct Mctscd<G>::Impl {
         const double allowed = std::ceil(params.pw_c * std::pow(visits, params.pw_alpha));
         const int children = n.n_children.load(std::memory_order_relaxed);
         if (children < allowed) {
-          if constexpr (kSummaries) {
-            if (load_summary(h, ws.summary)) {
-              // The node's choices are known: no moves() unless a new child is drawn.
-              if (static_cast<std::uint64_t>(children) < game.move_count(ws.summary)) {
-                for (int attempt = 0; attempt < 8; ++attempt) {
-                  if (attempt < 4) game.sample_policy(ws.summary, ws.rng, ws.move);
-                  else game.sample_uniform(ws.summary, ws.rng, ws.move);
-                  if (find_child(h, game.move_hash(ws.move)) == kNullNode) {
-                    game.moves(ws.state, n.player, ws.moves);
-                    const std::uint32_t c = expand(w, h, ws);
-                    if (c != kNullNode) return c;
-                    break;
-                  }
-                }
-              }
-              return best_child(h, true);
-            }
-          }
-          game.moves(ws.state, n.player, ws.moves);
-          if constexpr (kSummaries) store_summary(h, ws);
-          if (static_cast<std::uint64_t>(children) < game.move_count(ws.moves)) {
+          const bool summarized = choices_at(h, n.player, ws);
+          if (static_cast<std::uint64_t>(children) < choice_count(ws, summarized)) {
             // A move not tried yet: prior samples first, then uniform ones.
             for (int attempt = 0; attempt < 8; ++attempt) {
-              if (attempt < 4) game.sample_policy(ws.state, ws.moves, ws.rng, ws.move);
-              else game.sample_uniform(ws.moves, ws.rng, ws.move);
+              draw(ws, summarized, attempt < 4 ? Draw::kPolicy : Draw::kUniform);
               if (find_child(h, game.move_hash(ws.move)) == kNullNode) {
-                const std::uint32_t c = expand(w, h, ws);
+                const std::uint32_t c = expand_drawn(w, h, ws, summarized);
                 if (c != kNullNode) return c;
                 break;
               }

@@ -46,11 +46,12 @@ struct CombatParams {
   /// came one cooldown late).
   bool first_volley = true;
   /// Short-range attackers walk to their next target after each kill (Decreased DPF only): a
-  /// group whose weapon reaches at most `retarget_range_px` (melee units and Firebats) stops
-  /// firing for (the dead unit's width / its speed) × its share of the kill — the units that
-  /// stood around the victim (at most `retarget_ring`, all when fewer) over the group. 0 range
-  /// turns it off. Units with reach keep firing at the next unit in range.
+  /// group whose weapon reaches at most `retarget_range_px` (melee units and Firebats) loses,
+  /// per kill, (the victim's width / its speed) × the share of the group that stood around the
+  /// victim, folded into its rate as a duty cycle (no memory between calls). 0 turns it off.
+  /// Units with reach keep firing at the next unit in range.
   float retarget_range_px = 32.0f;
+  /// Attackers that stand around one victim: a group's share of the walk is min(1, ring / count).
   float retarget_ring = 6.0f;
   /// Extra units hit by one splash attack per additional unit in the target group, times 0..1.
   /// 0 turns splash off (SparCraft's rules); Brood War's clumped armies sit near 0.25.

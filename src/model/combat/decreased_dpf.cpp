@@ -3,8 +3,9 @@
 // group's front unit; the next event is the earliest unit death (or a group starting to fire
 // after closing the range gap); after each death the rates are recomputed.
 //
-// Short-range groups (melee, Firebats) pause after each kill to walk to the next target
-// (CombatParams::retarget_range_px), as units that must touch their victim do.
+// Short-range groups (melee, Firebats) lose the walk to their next victim after each kill, as
+// a duty cycle in their rate (CombatParams::retarget_range_px), and a group's wound carries from
+// one call to the next (concentrate_wounds).
 //
 // Fixes against the original (docs/algorithms.md, "Combat models"): the elapsed time per step is the time to the
 // *first* death, the frame budget is never overrun, damage on front units is kept (folded into
