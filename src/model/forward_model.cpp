@@ -250,6 +250,30 @@ CombatResult ForwardModel::resolve_combat(GameState& s, RegionId r, float frames
   return res;
 }
 
+void ForwardModel::settle_fights(GameState& s) const noexcept {
+  const Frame now = s.frame();
+  RegionId seen[kMaxGroups];
+  int n = 0;
+  bool any = false;
+  CombatInput in;
+  for (const Group& g : s.groups()) {
+    if (std::find(seen, seen + n, g.region) != seen + n) continue;
+    seen[n++] = g.region;
+    if (!in_contact(s, g.region)) continue;
+    bool leaving = false;
+    for (const Group& o : s.groups())
+      leaving |= o.region == g.region && (o.order == Order::kMove || o.order == Order::kRetreat) && o.end > now;
+    if (leaving) continue;
+    build_input(s, g.region, in);
+    combat_->prepare(in);
+    served_delays(s, in);
+    combat_->simulate(in, 0.0f);
+    write_back(s, in);
+    any = true;
+  }
+  if (any) remove_dead(s);
+}
+
 void ForwardModel::schedule_attacks(GameState& s, RegionId r) const noexcept {
   const Frame now = s.frame();
   Frame end = now + params_.idle_frames;

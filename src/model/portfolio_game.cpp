@@ -140,6 +140,13 @@ void PortfolioGame::apply(State& s, const Moves& m, const Move& mv) const noexce
   if (s.has_ready(m.player)) s.set_first_mover(first);
 }
 
+double PortfolioGame::value(const State& s) const noexcept {
+  if (!params_.settle_fights) return base_.value(s);
+  State settled = s;
+  model().settle_fights(settled);
+  return base_.value(settled);
+}
+
 void PortfolioGame::infer_scripts(State& s, Player p) const noexcept {
   const RegionGraph& graph = model().graph();
   auto to_buildings = [&](const Group& g, RegionId from) {
@@ -152,7 +159,9 @@ void PortfolioGame::infer_scripts(State& s, Player p) const noexcept {
     if (g.player != p || g.is_building() || g.script != 0) continue;
     Script sc = Script::kHold;
     if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.end > s.frame() && g.target != g.region)
-      sc = to_buildings(g, g.target) < to_buildings(g, g.region) ? Script::kAdvance : Script::kFallBack;
+      sc = to_buildings(g, g.target) < to_buildings(g, g.region) ? Script::kAdvance
+           : g.order == Order::kRetreat                             ? Script::kFallBack
+                                                                    : Script::kHold;
     g.script = static_cast<std::uint8_t>(sc);
   }
 }

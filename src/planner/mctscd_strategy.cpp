@@ -27,9 +27,9 @@ struct Settings {
   bool per_squad = false;
   /// Unset: UCB1 over scripts (the informed prior exists only over orders), engine's over orders.
   std::optional<search::TreePolicy> tree_policy;
-  /// Unset: 1,440 frames (1 min) over scripts, engine's 2,880 over orders. Scripts reach their
-  /// fights sooner than the prior's random orders; a shorter horizon measured stronger
-  /// (docs/results.md).
+  /// Unset: 720 frames (30 s) over scripts, engine's 2,880 over orders. Scripts reach their
+  /// fights sooner than the prior's random orders; over scripts 720 measured stronger against
+  /// Negamax than 480, 960 or 1,440 and as strong against the scripts (docs/results.md).
   std::optional<Frame> horizon;
 };
 
@@ -46,7 +46,7 @@ const ParamSchema<Settings>& schema() {
     t.number("pw_c", 0.01, 1000, "progressive widening: children allowed = pw_c * visits^pw_alpha",
              [](Settings& x) -> auto& { return x.engine.pw_c; });
     t.number("pw_alpha", 0.01, 1, "progressive widening exponent", [](Settings& x) -> auto& { return x.engine.pw_alpha; });
-    t.number("horizon", 1, 86400, "playouts stop this many frames past the root (auto: 1440 over scripts, 2880 over orders)",
+    t.number("horizon", 1, 86400, "playouts stop this many frames past the root (auto: 720 over scripts, 2880 over orders)",
              [](Settings& x) -> auto& { return x.horizon; });
     t.number("max_depth", 0, 250, "tree depth cut in decisions (0: none)", [](Settings& x) -> auto& { return x.engine.max_depth; });
     t.choice<bool>("playouts", "default policy over orders: the learned prior or uniform", {{"informed", true}, {"uniform", false}},
@@ -233,7 +233,7 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
   p.seed = c.config.seed;
   const bool scripts = st.actions == ActionSpace::kScripts;
   p.tree_policy = st.tree_policy.value_or(scripts ? search::TreePolicy::kUcb1 : p.tree_policy);
-  p.horizon_frames = st.horizon.value_or(scripts ? Frame{1440} : p.horizon_frames);
+  p.horizon_frames = st.horizon.value_or(scripts ? Frame{720} : p.horizon_frames);
   if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad);
   return std::make_unique<MctscdStrategy>(c.game, p);
 }

@@ -42,6 +42,8 @@ void add_portfolio_keys(ParamSchema<S>& schema, ActionsField actions, PortfolioF
                 [portfolio](S& s) -> auto& { return portfolio(s).stability; });
   schema.flag("infer", "the opponent's scripts at the root are inferred from its observed orders",
               [portfolio](S& s) -> auto& { return portfolio(s).infer_opponent; });
+  schema.flag("settle", "values are read after the fights under way are played to their end",
+              [portfolio](S& s) -> auto& { return portfolio(s).settle_fights; });
   schema.number("raid_margin", 0.1, 100, "raid: our strength must exceed the defenders' by this factor",
                 [portfolio](S& s) -> auto& { return portfolio(s).scripts.raid_margin; });
   schema.number("engage_margin", 0.1, 100, "engage: attack when our strength ratio is at least this",

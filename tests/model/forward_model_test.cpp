@@ -127,6 +127,47 @@ TEST(ForwardModel, RetreatLeavesTheFightAfterTheExposureWindow) {
   EXPECT_GT(after_window, 1);
 }
 
+TEST(ForwardModel, SettleFightsPlaysFightsUnderWayToTheirEndAndLeavesTheRest) {
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Marine", 12, 5);
+  f.add(s, Player::kMin, "Zerg_Zergling", 6, 5);    // a fight the Marines win
+  f.add(s, Player::kMax, "Terran_Marine", 3, 7);
+  f.add(s, Player::kMin, "Zerg_Hydralisk", 6, 7);   // one they lose, but the Marines are leaving
+  f.add(s, Player::kMax, "Terran_Marine", 2, 0);    // no enemy here
+  f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+  f.fm->normalize_root(s);
+  s.group(2).order = Order::kRetreat;
+  s.group(2).target = 0;
+  s.group(2).start = s.frame();
+  s.group(2).end = s.frame() + 200;
+  GameState settled = s;
+  f.fm->settle_fights(settled);
+  EXPECT_EQ(settled.frame(), s.frame());  // time does not move
+  int zerglings = 0, marines_at_5 = 0, marines_at_7 = 0, marines_at_0 = 0;
+  double pool_at_5 = 0;
+  for (const Group& g : settled.groups()) {
+    if (g.player == Player::kMin && g.region == 5) zerglings += g.count;
+    if (g.player == Player::kMax && g.region == 5) marines_at_5 += g.count, pool_at_5 += static_cast<double>(g.hp) * g.count;
+    if (g.player == Player::kMax && g.region == 7) marines_at_7 += g.count;
+    if (g.player == Player::kMax && g.region == 0) marines_at_0 += g.count;
+  }
+  EXPECT_EQ(zerglings, 0);
+  EXPECT_GT(marines_at_5, 0);
+  EXPECT_LT(pool_at_5, static_cast<double>(s.group(0).hp) * 12);  // the Marines took damage
+  EXPECT_EQ(marines_at_7, 3);  // a fight with a leaving group is left as it is
+  EXPECT_EQ(marines_at_0, 2);
+  // The same fight advanced to its end by the forward model leaves the same survivors.
+  GameState fought = s;
+  fought.group(2).order = Order::kIdle;  // (keep the other fight out of the comparison)
+  fought.group(2).region = 0;
+  f.fm->resolve_combat(fought, 5, 0.0f);
+  int marines_fought = 0;
+  for (const Group& g : fought.groups())
+    if (g.player == Player::kMax && g.region == 5) marines_fought += g.count;
+  EXPECT_EQ(marines_at_5, marines_fought);
+}
+
 TEST(ForwardModel, FlyersUseAirNeighbours) {
   ModelFixture f;
   GameState s;

@@ -229,6 +229,43 @@ TEST(PortfolioGame, PlayoutsKeepScriptsAndInferTheOpponent) {
   }
 }
 
+// The opponent model reads an observed move towards our buildings as advance, a retreat as
+// fall-back, and any other move (going home, gathering) as hold: a defender that walks home
+// fights there when attacked (fall-back would have it leave its own base in contact).
+TEST(PortfolioGame, InferredScriptsReadMovesTowardsUsAsAdvanceRetreatsAsFallBackOtherMovesAsHold) {
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  PortfolioGame game(*f.fm, eval);
+  const RegionGraph& graph = f.fm->graph();
+  GameState base = f.typical();
+  int zerglings = -1;
+  for (int i = 0; i < base.size(); ++i)
+    if (base.group(i).player == Player::kMin && base.group(i).region == 10) zerglings = i;
+  ASSERT_GE(zerglings, 0);
+  auto to_us = [&](RegionId r) { return std::min(graph.ground_distance(r, 0), graph.ground_distance(r, 1)); };  // our buildings
+  RegionId nearer = kNoRegion, farther = kNoRegion;
+  for (RegionId n : graph.neighbours(10)) {
+    if (to_us(n) < to_us(10)) nearer = n;
+    if (to_us(n) > to_us(10)) farther = n;
+  }
+  ASSERT_NE(nearer, kNoRegion);
+  ASSERT_NE(farther, kNoRegion);
+  auto inferred = [&](Order order, RegionId target) {
+    GameState s = base;
+    Group& g = s.group(zerglings);
+    g.order = order;
+    g.target = target;
+    g.start = s.frame();
+    g.end = s.frame() + 100;
+    game.infer_scripts(s, Player::kMin);
+    return static_cast<Script>(s.group(zerglings).script);
+  };
+  EXPECT_EQ(inferred(Order::kMove, nearer), Script::kAdvance);
+  EXPECT_EQ(inferred(Order::kMove, farther), Script::kHold);
+  EXPECT_EQ(inferred(Order::kRetreat, farther), Script::kFallBack);
+  EXPECT_EQ(inferred(Order::kRetreat, nearer), Script::kAdvance);  // (towards us all the same)
+}
+
 // The tree policy's cached summary of a node's choices draws exactly what the choices do, with
 // the same random numbers (search/game.h, HasChoiceSummary): along random playouts of both
 // sides, every decision point compared under the three draws.

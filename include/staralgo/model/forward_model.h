@@ -129,6 +129,11 @@ class ForwardModel {
   RegionId retreat_target(const GameState& s, int g) const noexcept;
   /// True when both players are present in `r` and one can hurt the other.
   bool in_contact(const GameState& s, RegionId r) const noexcept;
+  /// Plays every fight under way in which no group is leaving to its end, at the current frame
+  /// (served approach delays kept): what a state is worth once its fights are decided, so that
+  /// an evaluation at a search horizon does not cut a fight in half. Fights with a leaving group
+  /// are left as they are (the leaver would escape, or not, after `disengage_frames`).
+  void settle_fights(GameState& s) const noexcept;
   /// Plays out one region's fight for `frames` (<= 0: to the end). Used by tools and tests.
   CombatResult resolve_combat(GameState& s, RegionId r, float frames) const noexcept;
 

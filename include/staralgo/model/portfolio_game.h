@@ -68,6 +68,9 @@ struct PortfolioParams {
   /// The opponent's scripts at the root come from its observed orders (infer_scripts); false:
   /// drawn uniformly in the playouts.
   bool infer_opponent = true;
+  /// Values are read after the fights under way are played to their end
+  /// (ForwardModel::settle_fights): a horizon that falls in a fight does not value it half-fought.
+  bool settle_fights = false;
   void validate() const;
 };
 
@@ -108,7 +111,7 @@ class PortfolioGame {
   void most_probable(const ChoiceSummary& c, Move& out) const noexcept;
   std::uint64_t move_count(const ChoiceSummary& c) const noexcept { return c.n; }
   void apply(State& s, const Moves& m, const Move& mv) const noexcept;
-  double value(const State& s) const noexcept { return base_.value(s); }
+  double value(const State& s) const noexcept;
   std::uint64_t move_hash(const Move& m) const noexcept { return m.hash(); }
 
   std::size_t state_bytes(const State& s) const noexcept { return base_.state_bytes(s); }
@@ -124,7 +127,9 @@ class PortfolioGame {
 
   /// Opponent model at a root: each of `p`'s groups without a script gets the one its observed
   /// order suggests — a move that brings it nearer the other side's buildings: advance; any
-  /// other move: fall back; otherwise (holding, fighting): hold. The enemy is assumed to go on
+  /// other retreat: fall back; any other move (going home, gathering) and otherwise (holding,
+  /// fighting): hold — a defender that walks home fights there (fall-back would have it leave
+  /// its own base when attacked, which made attacks look cheap). The enemy is assumed to go on
   /// doing what it is seen doing; playouts and the tree may still change it.
   void infer_scripts(State& s, Player p) const noexcept;
 
