@@ -48,13 +48,23 @@ void PortfolioGame::sample_uniform(const Moves& m, Rng& rng, Move& out) const no
 
 Script PortfolioGame::playout_script(const State& s, const Squad& q) const noexcept {
   const auto current = static_cast<Script>(s.group(q.members[0]).script);
-  return current == Script::kNone && q.player == Player::kMin ? Script::kHold : current;
+  if (q.player != Player::kMin) return current;
+  // An opponent without a script holds; one that defended holds once the threat is gone
+  // (while it lasts keep_option() / playout_step() take defend first).
+  return current == Script::kNone || (current == Script::kDefend && params_.opponent_defends) ? Script::kHold : current;
+}
+
+int PortfolioGame::keep_option(const State& s, const Moves& m) const noexcept {
+  if (m.squad.n == 0) return -1;
+  if (defends(m.player))
+    if (const int o = option_of(m, Script::kDefend); o >= 0) return o;
+  return option_of(m, playout_script(s, m.squad));
 }
 
 void PortfolioGame::sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept {
   const double keep = m.player == Player::kMin ? params_.keep_opponent : params_.keep;
   if (m.squad.n > 0 && rng.uniform() < keep) {
-    const int o = option_of(m, playout_script(s, m.squad));
+    const int o = keep_option(s, m);
     if (o >= 0) {
       decode(m, static_cast<std::uint64_t>(o), out);
       return;
@@ -73,8 +83,14 @@ void PortfolioGame::playout_step(State& s, Player p, Moves& buf, Rng& rng) const
   const Script current = playout_script(s, buf.squad);
   const double keep = p == Player::kMin ? params_.keep_opponent : params_.keep;
   Move mv;
-  if (current != Script::kNone && rng.uniform() < keep &&
-      portfolio_.option_for(s, buf.squad, current, buf.option[0], buf.actions)) {
+  // A squad that keeps its script evaluates only that script (an opponent under attack at
+  // home: defend first, as keep_option() does).
+  bool kept = false;
+  if (current != Script::kNone && rng.uniform() < keep) {
+    kept = defends(p) && portfolio_.option_for(s, buf.squad, Script::kDefend, buf.option[0], buf.actions);
+    if (!kept) kept = portfolio_.option_for(s, buf.squad, current, buf.option[0], buf.actions);
+  }
+  if (kept) {
     buf.n = 1;
     decode(buf, 0, mv);
   } else {
@@ -93,7 +109,7 @@ void PortfolioGame::summarize(const State& s, const Moves& m, ChoiceSummary& out
   out.player = m.player;
   out.has_squad = m.squad.n > 0;
   out.n = static_cast<std::uint8_t>(m.n);
-  out.keep_pick = static_cast<std::int8_t>(m.squad.n > 0 ? option_of(m, playout_script(s, m.squad)) : -1);
+  out.keep_pick = static_cast<std::int8_t>(keep_option(s, m));
   out.probable_pick = static_cast<std::int8_t>(m.squad.n > 0 ? option_of(m, static_cast<Script>(s.group(m.squad.members[0]).script)) : -1);
   for (int o = 0; o < kScriptCount; ++o) out.option[o] = o < m.n ? m.option[o] : ScriptOption{};
   if (m.n == 0) out.option[0] = m.option[0];  // decode(m, 0) reads it
@@ -128,7 +144,10 @@ void PortfolioGame::apply(State& s, const Moves& m, const Move& mv) const noexce
   // The script a squad remembers: its own when this option stands for it, else the option's.
   const Script current = n > 0 ? static_cast<Script>(s.group(m.squad.members[0]).script) : Script::kNone;
   const ScriptOption& o = m.option[mv.pick];
-  const Script keep = current != Script::kNone && (o.scripts & (1u << static_cast<int>(current))) ? current : o.script;
+  Script keep = current != Script::kNone && (o.scripts & (1u << static_cast<int>(current))) ? current : o.script;
+  // An opponent that answers an attack on its base remembers that it defends (so that it holds
+  // once the threat is gone), whichever script the merged option is first named after.
+  if (defends(m.player) && keep != current && (o.scripts & (1u << static_cast<int>(Script::kDefend)))) keep = Script::kDefend;
   for (int k = 0; k < n; ++k) {
     acts[k] = {m.squad.members[k], m.actions[mv.pick * n + k]};
     s.group(m.squad.members[k]).script = static_cast<std::uint8_t>(keep);

@@ -298,6 +298,12 @@ class Game {
     for (const SquadOrder& o : plan.orders)
       line += fmt::format(" {}:{}{}{}", o.squad, model::to_string(o.order), o.target_region != o.region ? fmt::format("->{}", o.target_region) : std::string(),
                           o.script.empty() ? std::string() : "(" + o.script + ")");
+    // The first decided squad's options as the search saw them (visits, mean; * the chosen).
+    if (!plan.options.empty()) {
+      line += fmt::format(" options of group {}:", plan.options.front().squad_group);
+      for (const PlanOption& o : plan.options)
+        line += fmt::format(" {}{}->{}{} n={} m={:+.3f}", o.chosen ? "*" : "", o.script, o.goal, o.fight ? "" : "(leave)", o.visits, o.mean);
+    }
     return line;
   }
 

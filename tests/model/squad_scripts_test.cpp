@@ -271,10 +271,13 @@ TEST(PortfolioGame, InferredScriptsReadMovesTowardsUsAsAdvanceRetreatsAsFallBack
 // sides, every decision point compared under the three draws.
 TEST(PortfolioGame, TheChoiceSummaryDrawsWhatTheChoicesDraw) {
   static_assert(search::HasChoiceSummary<PortfolioGame>);
+  for (bool defends : {false, true}) {
+  SCOPED_TRACE(defends ? "opponent defends" : "opponent keeps its script");
   ModelFixture f;
   DestroyScoreEvaluation eval;
   PortfolioParams pp;
   pp.keep_opponent = 0.6;
+  pp.opponent_defends = defends;
   PortfolioGame game(*f.fm, eval, pp);
   Rng walk(17, 0);
   int compared = 0;
@@ -315,6 +318,68 @@ TEST(PortfolioGame, TheChoiceSummaryDrawsWhatTheChoicesDraw) {
     }
   }
   EXPECT_GT(compared, 100);
+  }
+}
+
+// The opponent that answers attacks: in playouts an enemy squad keeping its script defends a
+// base we are in, and holds once the threat is gone.
+TEST(PortfolioGame, AnOpponentThatDefendsAnswersAnAttackOnItsBaseThenHolds) {
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  PortfolioParams pp;
+  pp.opponent_defends = true;
+  PortfolioGame defends(*f.fm, eval, pp), keeps(*f.fm, eval);
+  auto make = [&](bool threat) {
+    GameState s;
+    f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+    f.add(s, Player::kMax, "Terran_Marine", 2, 9);               // next to the Zerglings
+    if (threat) f.add(s, Player::kMax, "Terran_Marine", 6, 15);  // in the enemy's base, two steps away
+    f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+    f.add(s, Player::kMin, "Zerg_Zergling", 12, 10);
+    f.fm->normalize_root(s);
+    for (Group& g : s.groups())
+      if (g.player == Player::kMax && !g.is_building()) g.end = s.frame() + 1000;  // busy: the Zerglings decide
+    return s;
+  };
+  auto zerglings_of = [](const GameState& s) {
+    for (int i = 0; i < s.size(); ++i)
+      if (s.group(i).player == Player::kMin && !s.group(i).is_building()) return i;
+    return -1;
+  };
+  GameState s = make(true);
+  const int z = zerglings_of(s);
+  ASSERT_GE(z, 0);
+  s.group(z).script = static_cast<std::uint8_t>(Script::kAdvance);
+  SquadChoices ch;
+  defends.moves(s, Player::kMin, ch);
+  const int defend = PortfolioGame::option_of(ch, Script::kDefend), advance = PortfolioGame::option_of(ch, Script::kAdvance);
+  ASSERT_GE(defend, 0);
+  ASSERT_GE(advance, 0);
+  ASSERT_NE(defend, advance);
+  EXPECT_EQ(ch.option[defend].goal, 15);
+  EXPECT_EQ(ch.option[advance].goal, 9);
+  Rng rng(5, 0);
+  ScriptMove mv;
+  defends.sample_policy(s, ch, rng, mv);  // keep_opponent = 1: the kept script, here defend
+  EXPECT_EQ(mv.pick, defend);
+  keeps.sample_policy(s, ch, rng, mv);    // without the option: advance, as observed
+  EXPECT_EQ(mv.pick, advance);
+  GameState p = s;
+  defends.playout_step(p, Player::kMin, ch, rng);
+  EXPECT_EQ(static_cast<Script>(p.group(z).script), Script::kDefend);
+  EXPECT_EQ(p.group(z).order, Order::kMove);
+  EXPECT_TRUE(p.group(z).target == 11 || p.group(z).target == 14);  // on the way to 15
+  // The threat gone, a squad that defended holds.
+  GameState q = make(false);
+  const int zq = zerglings_of(q);
+  q.group(zq).script = static_cast<std::uint8_t>(Script::kDefend);
+  defends.moves(q, Player::kMin, ch);
+  EXPECT_LT(PortfolioGame::option_of(ch, Script::kDefend), 0);
+  defends.sample_policy(q, ch, rng, mv);
+  EXPECT_EQ(mv.pick, PortfolioGame::option_of(ch, Script::kHold));
+  defends.playout_step(q, Player::kMin, ch, rng);
+  EXPECT_EQ(q.group(zq).order, Order::kIdle);
+  EXPECT_EQ(q.group(zq).region, 10);
 }
 
 TEST(Convoy, GroupsSentTogetherArriveTogether) {

@@ -71,6 +71,11 @@ struct PortfolioParams {
   /// Values are read after the fights under way are played to their end
   /// (ForwardModel::settle_fights): a horizon that falls in a fight does not value it half-fought.
   bool settle_fights = false;
+  /// Playouts: an opponent squad that keeps its script defends instead while one of its bases
+  /// holds our units (the defend script has a goal), and holds where it is once the threat is
+  /// gone: the opponent goes on doing what it is seen doing, except that it answers an attack
+  /// on its bases, as any bot does. false: it keeps its script whatever happens.
+  bool opponent_defends = false;
   void validate() const;
 };
 
@@ -139,6 +144,9 @@ class PortfolioGame {
  private:
   /// The script a squad follows in playouts (an opponent squad without one holds).
   Script playout_script(const State& s, const Squad& q) const noexcept;
+  /// The option of `m` a squad that keeps its script takes (-1 when none stands for it).
+  int keep_option(const State& s, const Moves& m) const noexcept;
+  bool defends(Player p) const noexcept { return p == Player::kMin && params_.opponent_defends; }
 
   RtsGame base_;
   ScriptPortfolio portfolio_;
