@@ -57,7 +57,7 @@ add_library(staralgo::mapping ALIAS staralgo_mapping)
 target_link_libraries(staralgo_mapping PUBLIC staralgo_model PRIVATE $<BUILD_INTERFACE:staralgo_warnings> ${STARALGO_FMT})
 
 # ---- search: algorithms against the DurativeGame concept (no StarCraft) ----------------------
-add_library(staralgo_search STATIC search/mctscd_params.cpp search/negamax_params.cpp)
+add_library(staralgo_search STATIC search/mctscd_params.cpp search/naive_mc_params.cpp search/negamax_params.cpp)
 add_library(staralgo::search ALIAS staralgo_search)
 target_link_libraries(staralgo_search PUBLIC staralgo_core PRIVATE $<BUILD_INTERFACE:staralgo_warnings> ${STARALGO_FMT})
 

@@ -31,7 +31,7 @@ staralgo_test(model_tests
           model/action_test.cpp model/squad_scripts_test.cpp
   LIBS staralgo::model)
 staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo::mapping)
-staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/negamax_toy_test.cpp search/search_steps_test.cpp LIBS staralgo::search staralgo::sched LABEL "unit;parallel")
+staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/naive_mc_test.cpp search/negamax_toy_test.cpp search/search_steps_test.cpp LIBS staralgo::search staralgo::sched LABEL "unit;parallel")
 # The BWEM/BWAPI adapter against stand-ins that declare only what it calls.
 staralgo_test(bwapi_adapter_tests SOURCES bwapi/bwem_adapter_test.cpp LIBS staralgo::planner)
 target_include_directories(bwapi_adapter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bwapi/standins)

@@ -11,6 +11,7 @@
 #include "staralgo/core/error.h"
 #include "squad_decisions.h"
 #include "staralgo/search/mctscd.h"
+#include "staralgo/search/naive_mc.h"
 
 namespace staralgo::planner {
 
@@ -31,6 +32,10 @@ struct Settings {
   /// fights sooner than the prior's random orders; over scripts 720 measured stronger against
   /// Negamax than 480, 960 or 1,440 and as strong against the scripts (docs/results.md).
   std::optional<Frame> horizon;
+  /// Over scripts: the root's joint decision by a tree over the squads in turn (false), or by
+  /// NaiveMC's combinatorial bandit (true; search/naive_mc.h).
+  bool naive_root = false;
+  search::NaiveMcParams naive;
 };
 
 const ParamSchema<Settings>& schema() {
@@ -77,6 +82,12 @@ const ParamSchema<Settings>& schema() {
     t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     t.flag("per_squad", "scripts: one search per squad with its share of the budget", [](Settings& x) -> auto& { return x.per_squad; });
+    t.choice<bool>("root", "scripts: the root's joint decision by a tree over the squads in turn, or NaiveMC's combinatorial bandit (one thread)",
+                   {{"tree", false}, {"naive", true}}, [](Settings& x) -> auto& { return x.naive_root; });
+    t.number("explore", 0, 1, "root=naive: probability that an iteration draws each squad from its own bandit (else the best joint action)",
+             [](Settings& x) -> auto& { return x.naive.explore; });
+    t.number("eps_local", 0, 1, "root=naive: a squad's bandit draws uniformly with this probability (else its best mean)",
+             [](Settings& x) -> auto& { return x.naive.epsilon_local; });
     return t;
   }();
   return s;
@@ -225,6 +236,64 @@ class PortfolioMctscdStrategy final : public Strategy {
   bool per_squad_;
 };
 
+// The root's joint decision by NaiveMC: every squad at the root frame at once. Plan stability
+// as for the tree: the incumbent (every squad keeps its script, hold when it has none) stays
+// unless the chosen joint action's mean beats it by `stability` standard errors.
+class PortfolioNaiveStrategy final : public Strategy {
+ public:
+  PortfolioNaiveStrategy(const StrategyContext& c, const search::NaiveMcParams& p, const model::PortfolioParams& portfolio)
+      : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), stability_(portfolio.stability), infer_(portfolio.infer_opponent) {}
+  void decide(const model::GameState& root, const SearchBudget& budget, Executor&, Decision& out) noexcept override {
+    model::GameState start = root;
+    if (infer_) game_.infer_scripts(start, Player::kMin);
+    auto r = engine_.search(start, budget);
+    const model::ScriptMove* line = r.line;
+    int length = r.line_length;
+    if (stability_ > 0 && r.incumbent_length > 0 && r.incumbent_visits > 0 && !same(r.line, r.line_length, r.incumbent, r.incumbent_length)) {
+      const double se = std::sqrt(r.stddev * r.stddev / static_cast<double>(std::max<std::uint64_t>(r.visits, 2)) +
+                                  r.incumbent_stddev * r.incumbent_stddev / static_cast<double>(std::max<std::uint64_t>(r.incumbent_visits, 2)));
+      if (!(r.visits > 1 && r.value - r.incumbent_mean > stability_ * se)) line = r.incumbent, length = r.incumbent_length;
+    }
+    int next = 0;
+    decide_squads(game_, root, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+      const int o = next < length ? find_option(ch, line[next]) : -1;
+      if (o >= 0) {
+        ++next;
+        game_.decode(ch, static_cast<std::uint64_t>(o), mv);
+      } else {
+        next = length;
+        game_.most_probable(s, ch, mv);
+      }
+    });
+    out.value = r.value;
+    out.n_options = 0;
+    out.options_group = r.root_moves.squad.n > 0 ? r.root_moves.squad.members[0] : -1;
+    for (int o = 0; o < r.root_moves.n && r.has_move; ++o) {
+      model::ScriptMove m;
+      game_.decode(r.root_moves, static_cast<std::uint64_t>(o), m);
+      Decision::Option& d = out.options[out.n_options++];
+      d = {m.option, 0, 0.0, length > 0 && m == line[0]};
+      for (int k = 0; k < r.n_first_arms; ++k)
+        if (r.first_arms[k].move_hash == m.hash()) d.visits = r.first_arms[k].visits, d.mean = r.first_arms[k].mean;
+    }
+    out.stats = std::move(r.stats);
+  }
+  bool anytime() const noexcept override { return true; }
+
+ private:
+  static bool same(const model::ScriptMove* a, int na, const model::ScriptMove* b, int nb) noexcept {
+    if (na != nb) return false;
+    for (int i = 0; i < na; ++i)
+      if (!(a[i] == b[i])) return false;
+    return true;
+  }
+  PortfolioGame game_;
+  model::SquadChoices choices_;
+  search::NaiveMc<PortfolioGame> engine_;
+  double stability_;
+  bool infer_;
+};
+
 std::unique_ptr<Strategy> make(const StrategyContext& c) {
   Settings st;
   schema().apply(c.spec, st);
@@ -234,6 +303,13 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
   const bool scripts = st.actions == ActionSpace::kScripts;
   p.tree_policy = st.tree_policy.value_or(scripts ? search::TreePolicy::kUcb1 : p.tree_policy);
   p.horizon_frames = st.horizon.value_or(scripts ? Frame{720} : p.horizon_frames);
+  if (scripts && st.naive_root) {
+    search::NaiveMcParams np = st.naive;
+    np.horizon_frames = p.horizon_frames;
+    np.discount_per_10_frames = p.discount_per_10_frames;
+    np.seed = p.seed;
+    return std::make_unique<PortfolioNaiveStrategy>(c, np, st.portfolio);
+  }
   if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad);
   return std::make_unique<MctscdStrategy>(c.game, p);
 }

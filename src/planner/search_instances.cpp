@@ -1,6 +1,7 @@
 // The one place MCTSCD and Negamax are instantiated for the RTS games (the strategies, tests and
 // benches link these instances through the planner library).
 #include "search/mctscd_impl.h"
+#include "search/naive_mc_impl.h"
 #include "search/negamax_impl.h"
 #include "staralgo/model/portfolio_game.h"
 #include "staralgo/model/rts_game.h"
@@ -12,4 +13,5 @@ template class Mctscd<model::RtsGame>;
 template class Negamax<model::RtsGame>;
 template class Mctscd<model::PortfolioGame>;
 template class Negamax<model::PortfolioGame>;
+template class NaiveMc<model::PortfolioGame>;
 }  // namespace staralgo::search
