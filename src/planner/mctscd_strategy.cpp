@@ -122,18 +122,8 @@ class PortfolioMctscdStrategy final : public Strategy {
     }
     auto r = engine_.search(start, budget, executor);
     keep_previous(root, r);
-    int next = 0;
     // The searched line decides the squads it covers; the rest keep their script (or hold).
-    decide_squads(game_, root, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
-      const int o = next < r.line_length ? find_option(ch, r.line[next]) : -1;
-      if (o >= 0) {
-        ++next;
-        game_.decode(ch, static_cast<std::uint64_t>(o), mv);
-      } else {
-        next = r.line_length;
-        game_.most_probable(s, ch, mv);
-      }
-    });
+    replay_line(game_, root, choices_, r.line, r.line_length, out);
     out.value = r.value;
     explain(r, out);
     out.stats = std::move(r.stats);
@@ -180,16 +170,11 @@ class PortfolioMctscdStrategy final : public Strategy {
 
   // The root squad's options with their statistics.
   void explain(const search::MctscdResult<PortfolioGame>& r, Decision& out) const noexcept {
-    out.n_options = 0;
-    out.options_group = r.root_moves.squad.n > 0 ? r.root_moves.squad.members[0] : -1;
-    for (int o = 0; o < r.root_moves.n && r.has_move; ++o) {
-      model::ScriptMove m;
-      game_.decode(r.root_moves, static_cast<std::uint64_t>(o), m);
-      Decision::Option& d = out.options[out.n_options++];
-      d = {m.option, 0, 0.0, r.line_length > 0 && m == r.line[0]};
-      for (int k = 0; k < r.n_children; ++k)
-        if (r.children[k].move_hash == m.hash()) d.visits = r.children[k].visits, d.mean = r.children[k].mean;
-    }
+    explain_options(game_, r.root_moves, r.has_move, r.line_length > 0 ? &r.line[0] : nullptr,
+                    [&](std::uint64_t hash, std::uint64_t& visits, double& mean) {
+                      for (int k = 0; k < r.n_children; ++k)
+                        if (r.children[k].move_hash == hash) visits = r.children[k].visits, mean = r.children[k].mean;
+                    }, out);
   }
 
   // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
@@ -254,28 +239,13 @@ class PortfolioNaiveStrategy final : public Strategy {
                                   r.incumbent_stddev * r.incumbent_stddev / static_cast<double>(std::max<std::uint64_t>(r.incumbent_visits, 2)));
       if (!(r.visits > 1 && r.value - r.incumbent_mean > stability_ * se)) line = r.incumbent, length = r.incumbent_length;
     }
-    int next = 0;
-    decide_squads(game_, root, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
-      const int o = next < length ? find_option(ch, line[next]) : -1;
-      if (o >= 0) {
-        ++next;
-        game_.decode(ch, static_cast<std::uint64_t>(o), mv);
-      } else {
-        next = length;
-        game_.most_probable(s, ch, mv);
-      }
-    });
+    replay_line(game_, root, choices_, line, length, out);
     out.value = r.value;
-    out.n_options = 0;
-    out.options_group = r.root_moves.squad.n > 0 ? r.root_moves.squad.members[0] : -1;
-    for (int o = 0; o < r.root_moves.n && r.has_move; ++o) {
-      model::ScriptMove m;
-      game_.decode(r.root_moves, static_cast<std::uint64_t>(o), m);
-      Decision::Option& d = out.options[out.n_options++];
-      d = {m.option, 0, 0.0, length > 0 && m == line[0]};
-      for (int k = 0; k < r.n_first_arms; ++k)
-        if (r.first_arms[k].move_hash == m.hash()) d.visits = r.first_arms[k].visits, d.mean = r.first_arms[k].mean;
-    }
+    explain_options(game_, r.root_moves, r.has_move, length > 0 ? &line[0] : nullptr,
+                    [&](std::uint64_t hash, std::uint64_t& visits, double& mean) {
+                      for (int k = 0; k < r.n_first_arms; ++k)
+                        if (r.first_arms[k].move_hash == hash) visits = r.first_arms[k].visits, mean = r.first_arms[k].mean;
+                    }, out);
     out.stats = std::move(r.stats);
   }
   bool anytime() const noexcept override { return true; }

@@ -56,6 +56,40 @@ inline int find_option(const model::SquadChoices& choices, const model::ScriptMo
   return -1;
 }
 
+/// Plays a searched line (one move per squad, in decision order) at the root: squads take the
+/// line's moves while the line matches their choices; from the first that it does not, every
+/// squad keeps its script (hold when it has none).
+inline void replay_line(const model::PortfolioGame& game, const model::GameState& root, model::SquadChoices& choices,
+                        const model::ScriptMove* line, int length, Decision& out) noexcept {
+  int next = 0;
+  decide_squads(game, root, choices, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
+    const int o = next < length ? find_option(ch, line[next]) : -1;
+    if (o >= 0) {
+      ++next;
+      game.decode(ch, static_cast<std::uint64_t>(o), mv);
+    } else {
+      next = length;
+      game.most_probable(s, ch, mv);
+    }
+  });
+}
+
+/// The first decided squad's options as the decision's explanation: `stats(hash, visits,
+/// mean)` fills an option's statistics from the search; `chosen` is the move taken (or null).
+template <class Stats>
+void explain_options(const model::PortfolioGame& game, const model::SquadChoices& root_moves, bool has_move,
+                     const model::ScriptMove* chosen, Stats&& stats, Decision& out) noexcept {
+  out.n_options = 0;
+  out.options_group = root_moves.squad.n > 0 ? root_moves.squad.members[0] : -1;
+  for (int o = 0; o < root_moves.n && has_move; ++o) {
+    model::ScriptMove m;
+    game.decode(root_moves, static_cast<std::uint64_t>(o), m);
+    Decision::Option& d = out.options[out.n_options++];
+    d = {m.option, 0, 0.0, chosen != nullptr && m == *chosen};
+    stats(m.hash(), d.visits, d.mean);
+  }
+}
+
 inline int squads_left(const model::GameState& s) noexcept { return model::ScriptPortfolio::ready_squads(s, Player::kMax); }
 
 /// The share of what is left of `budget` for one of `left` squads.

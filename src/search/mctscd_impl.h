@@ -280,30 +280,9 @@ struct Mctscd<G>::Impl {
   // Default-policy playout from ws.state; false when the deadline cut it short.
   bool playout(int w, Worker& ws, double& value) noexcept {
     State& s = ws.state;
-    for (int steps = 1; steps < 100000; ++steps) {
-      // Every loop step, whichever branch it takes (a check placed after apply() alone was once
-      // skipped for whole playouts); the stopper decides when the clock is actually read.
-      if (stopper.check(w == 0)) return false;
-      if (game.frame(s) >= limit_frame) break;
-      // A player to move means the game is not over (to_move answers kNone in a terminal
-      // state), so terminal() — another scan — is asked only when nobody may move.
-      const Player p = game.to_move(s);
-      if (p == Player::kNone) {
-        if (game.terminal(s)) break;
-        game.advance(s, limit_frame);
-        continue;
-      }
-      if constexpr (HasPlayoutStep<G>) {
-        if (params.informed_playouts) {
-          game.playout_step(s, p, ws.moves, ws.rng);
-          continue;
-        }
-      }
-      game.moves(s, p, ws.moves);
-      if (params.informed_playouts) game.sample_policy(s, ws.moves, ws.rng, ws.move);
-      else game.sample_uniform(ws.moves, ws.rng, ws.move);
-      game.apply(s, ws.moves, ws.move);
-    }
+    // The stopper decides when the clock is actually read (worker 0 keeps the time).
+    if (!play_out(game, s, ws.moves, ws.move, ws.rng, limit_frame, params.informed_playouts, [&] { return stopper.check(w == 0); }))
+      return false;
     value = discounted_value(game, s, root_frame, params.discount_per_10_frames);
     ++ws.playouts;
     return true;

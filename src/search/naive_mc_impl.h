@@ -157,24 +157,8 @@ struct NaiveMc<G>::Impl {
       game.apply(state, moves, mv);
     }
     // The playout: the game's policy for both sides up to the horizon.
-    for (int steps = 1; steps < 100000; ++steps) {
-      if (stop.check(true)) return false;
-      if (game.frame(state) >= limit) break;
-      const Player q = game.to_move(state);
-      if (q == Player::kNone) {
-        if (game.terminal(state)) break;
-        game.advance(state, limit);
-        continue;
-      }
-      if constexpr (HasPlayoutStep<G>) {
-        game.playout_step(state, q, moves, rng);
-      } else {
-        Move mv;
-        game.moves(state, q, moves);
-        game.sample_policy(state, moves, rng, mv);
-        game.apply(state, moves, mv);
-      }
-    }
+    Move scratch;
+    if (!play_out(game, state, moves, scratch, rng, limit, true, [&] { return stop.check(true); })) return false;
     value = discounted_value(game, state, root_frame, p.discount_per_10_frames);
     return true;
   }

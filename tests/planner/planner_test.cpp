@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -51,7 +53,7 @@ TEST_P(EveryAlgorithm, ReturnsOneLegalOrderPerSquad) {
   Planner p(test::grid_graph(), cfg);
   const Snapshot s = skirmish();
   const Plan plan = p.plan(s, SearchBudget::capped(300));
-  EXPECT_EQ(plan.algorithm, GetParam());
+  EXPECT_EQ(plan.algorithm, GetParam().substr(0, GetParam().find(':')));  // the name, without the spec's keys
   ASSERT_EQ(plan.orders.size(), s.squads.size());
   for (std::size_t i = 0; i < s.squads.size(); ++i) {
     const SquadOrder& o = plan.orders[i];
@@ -522,8 +524,18 @@ TEST(PlannerProduction, SnapshotProductionIsValidatedAndUsed) {
 
 // The portfolio search and the orders search both give one legal order per squad, and
 // iteration-capped portfolio runs are deterministic.
+// The selectable variants of MCTSCD over scripts plan as the default does.
+INSTANTIATE_TEST_SUITE_P(PlannerVariants, EveryAlgorithm,
+                         ::testing::Values("mctscd:root=naive", "mctscd:root=naive,stability=0", "mctscd:defends=1", "mctscd:settle=1"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
 TEST(PlannerScripts, BothActionSpacesPlanAndScriptsAreDeterministic) {
-  for (const char* spec : {"mctscd:actions=scripts", "mctscd:actions=orders"}) {
+  for (const char* spec : {"mctscd:actions=scripts", "mctscd:actions=orders", "mctscd:root=naive"}) {
     auto cfg = test_util::make_config([&](PlannerConfig& c) { c.algorithm = spec; });
     Planner p1(test::grid_graph(), cfg), p2(test::grid_graph(), cfg);
     const Plan x = p1.plan(skirmish(), SearchBudget::capped(200));

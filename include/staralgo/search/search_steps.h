@@ -22,6 +22,38 @@ double discounted_value(const G& game, const typename G::State& s, Frame root_fr
   return game.value(s) * time_discount(game.frame(s) - root_frame, per_10_frames);
 }
 
+/// A playout from `s`: the game's policy for both sides (its informed policy, through the
+/// optional playout_step fast path when it has one; else uniform) until `limit` or the end of
+/// the game. `stop()` is asked at every step, whichever branch it takes (a check placed after
+/// apply() alone was once skipped for whole playouts); false when it said stop.
+template <DurativeGame G, class Stop>
+bool play_out(const G& game, typename G::State& s, typename G::Moves& moves, typename G::Move& mv, Rng& rng, Frame limit,
+              bool informed, Stop&& stop) noexcept {
+  for (int steps = 1; steps < 100000; ++steps) {
+    if (stop()) return false;
+    if (game.frame(s) >= limit) break;
+    // A player to move means the game is not over (to_move answers kNone in a terminal state),
+    // so terminal() — another scan — is asked only when nobody may move.
+    const Player p = game.to_move(s);
+    if (p == Player::kNone) {
+      if (game.terminal(s)) break;
+      game.advance(s, limit);
+      continue;
+    }
+    if constexpr (HasPlayoutStep<G>) {
+      if (informed) {
+        game.playout_step(s, p, moves, rng);
+        continue;
+      }
+    }
+    game.moves(s, p, moves);
+    if (informed) game.sample_policy(s, moves, rng, mv);
+    else game.sample_uniform(moves, rng, mv);
+    game.apply(s, moves, mv);
+  }
+  return true;
+}
+
 /// Advances `s` to its next real decision: time moves on while nobody may act, and a mover with
 /// a single choice plays it at once. Returns the mover, or kNone at a leaf (terminal, or the
 /// frame limit). `moves` then holds the mover's choices.
