@@ -29,8 +29,9 @@ struct Settings {
   /// Unset: UCB1 over scripts (the informed prior exists only over orders), engine's over orders.
   std::optional<search::TreePolicy> tree_policy;
   /// Unset: 720 frames (30 s) over scripts, engine's 2,880 over orders. Scripts reach their
-  /// fights sooner than the prior's random orders; over scripts 720 measured stronger against
-  /// Negamax than 480, 960 or 1,440 and as strong against the scripts (docs/results.md).
+  /// fights sooner than the prior's random orders; over scripts 720 scored best against Negamax
+  /// of 480 / 720 / 960 / 1,440 (within the runs' spread) and as well against the scripts
+  /// (docs/results.md).
   std::optional<Frame> horizon;
   /// Over scripts: the root's joint decision by a tree over the squads in turn (false), or by
   /// NaiveMC's combinatorial bandit (true; search/naive_mc.h).
@@ -234,7 +235,7 @@ class PortfolioNaiveStrategy final : public Strategy {
     auto r = engine_.search(start, budget);
     const model::ScriptMove* line = r.line;
     int length = r.line_length;
-    if (stability_ > 0 && r.incumbent_length > 0 && r.incumbent_visits > 0 && !same(r.line, r.line_length, r.incumbent, r.incumbent_length)) {
+    if (stability_ > 0 && r.incumbent_length > 0 && !std::equal(r.line, r.line + r.line_length, r.incumbent, r.incumbent + r.incumbent_length)) {
       const double se = std::sqrt(r.stddev * r.stddev / static_cast<double>(std::max<std::uint64_t>(r.visits, 2)) +
                                   r.incumbent_stddev * r.incumbent_stddev / static_cast<double>(std::max<std::uint64_t>(r.incumbent_visits, 2)));
       if (!(r.visits > 1 && r.value - r.incumbent_mean > stability_ * se)) line = r.incumbent, length = r.incumbent_length;
@@ -251,12 +252,6 @@ class PortfolioNaiveStrategy final : public Strategy {
   bool anytime() const noexcept override { return true; }
 
  private:
-  static bool same(const model::ScriptMove* a, int na, const model::ScriptMove* b, int nb) noexcept {
-    if (na != nb) return false;
-    for (int i = 0; i < na; ++i)
-      if (!(a[i] == b[i])) return false;
-    return true;
-  }
   PortfolioGame game_;
   model::SquadChoices choices_;
   search::NaiveMc<PortfolioGame> engine_;

@@ -43,6 +43,7 @@ struct NaiveMc<G>::Impl {
     double sum = 0, sq = 0;
     std::uint64_t n = 0;
     int length = 0;
+    int ordinal = 0;  // its place in `slots`, and its moves in `lines`
   };
 
   const G& game;
@@ -52,8 +53,8 @@ struct NaiveMc<G>::Impl {
   Moves moves;
   Local local[kLevels];
   std::vector<Joint> joints;  // a power of two >= 2 * max_joint
-  std::vector<Move> lines;    // joint j's moves at [j * kLevels, ...)
-  std::vector<std::uint32_t> slots;  // the slots in use, in the order they were taken
+  std::vector<std::uint32_t> slots;  // the slots in use, in the order they were taken (the incumbent first)
+  std::vector<Move> lines;           // the k-th joint action taken's moves at [k * kLevels, ...)
   std::uint64_t mask = 0;
   int used = 0;
   std::uint64_t searches = 0;
@@ -62,8 +63,8 @@ struct NaiveMc<G>::Impl {
     std::size_t size = 2;
     while (size < 2 * static_cast<std::size_t>(p.max_joint)) size <<= 1;
     joints.resize(size);
-    lines.resize(size * kLevels);
     slots.resize(static_cast<std::size_t>(p.max_joint));
+    lines.resize(static_cast<std::size_t>(p.max_joint) * kLevels);
     mask = size - 1;
   }
 
@@ -75,6 +76,7 @@ struct NaiveMc<G>::Impl {
     return -1;
   }
 
+  const Move* line_of(const Joint& j) const noexcept { return lines.data() + static_cast<std::size_t>(j.ordinal) * kLevels; }
   static double mean_of(const Joint& j) noexcept { return j.n ? j.sum / static_cast<double>(j.n) : 0.0; }
   static double stddev_of(const Joint& j) noexcept {
     if (j.n < 2) return 1.0;
@@ -147,7 +149,7 @@ struct NaiveMc<G>::Impl {
         done = true;
       } else if (mode == Mode::kExploit && replay >= 0 && length < joints[static_cast<std::size_t>(replay)].length) {
         // The replayed joint action's move here, if this decision still offers it.
-        const std::uint64_t want = game.move_hash(lines[static_cast<std::size_t>(replay) * kLevels + length]);
+        const std::uint64_t want = game.move_hash(line_of(joints[static_cast<std::size_t>(replay)])[length]);
         for (std::uint64_t i = 0; i < n && !done; ++i) {
           game.decode(moves, i, mv);
           done = game.move_hash(mv) == want;
@@ -184,9 +186,9 @@ struct NaiveMc<G>::Impl {
     Joint& j = joints[static_cast<std::size_t>(i)];
     if (j.key == 0) {
       if (used >= p.max_joint) return;  // full: the joint action is not recorded
+      j = Joint{key, 0, 0, 0, length, used};
       slots[static_cast<std::size_t>(used++)] = static_cast<std::uint32_t>(i);
-      j = Joint{key, 0, 0, 0, length};
-      std::copy(line, line + length, lines.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(i) * kLevels));
+      std::copy(line, line + length, lines.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(j.ordinal) * kLevels));
     }
     j.sum += value;
     j.sq += value * value;
@@ -234,7 +236,6 @@ NaiveMcResult<G> NaiveMc<G>::search(const typename G::State& root_state, const S
   typename G::Move line[Impl::kLevels];
   int length = 0;
   std::uint64_t iterations = 0;
-  std::int64_t incumbent = -1;
   while (!stop.check(true) && !Stopper::reached(iterations, budget.iterations)) {
     typename Impl::Mode mode = Impl::Mode::kIncumbent;
     std::int64_t replay = -1;
@@ -248,21 +249,8 @@ NaiveMcResult<G> NaiveMc<G>::search(const typename G::State& root_state, const S
       break;
     }
     im.record(line, length, value);
-    if (iterations == 0) {
-      std::copy(line, line + length, result.incumbent);
-      result.incumbent_length = length;
-    }
     ++iterations;
   }
-  // The incumbent's entry (its key is that of its line).
-  auto find_line = [&](const typename G::Move* ln, int len) -> std::int64_t {
-    std::uint64_t key = 0x51ED27A3ull;
-    for (int l = 0; l < len; ++l) key = (key ^ game.move_hash(ln[l])) * 0x100000001B3ull + static_cast<std::uint64_t>(l);
-    if (key == 0) key = 1;
-    const std::int64_t i = im.slot(key);
-    return i >= 0 && im.joints[static_cast<std::size_t>(i)].key == key ? i : -1;
-  };
-  incumbent = find_line(result.incumbent, result.incumbent_length);
   // The choice: the joint action tried most (ties: the better mean).
   std::int64_t best = -1;
   for (int k = 0; k < im.used; ++k) {
@@ -278,7 +266,7 @@ NaiveMcResult<G> NaiveMc<G>::search(const typename G::State& root_state, const S
   }
   if (best >= 0) {
     const auto& b = im.joints[static_cast<std::size_t>(best)];
-    std::copy(im.lines.begin() + best * Impl::kLevels, im.lines.begin() + best * Impl::kLevels + b.length, result.line);
+    std::copy(im.line_of(b), im.line_of(b) + b.length, result.line);
     result.line_length = b.length;
     result.value = Impl::mean_of(b);
     result.visits = b.n;
@@ -287,8 +275,11 @@ NaiveMcResult<G> NaiveMc<G>::search(const typename G::State& root_state, const S
     game.most_probable(root, result.root_moves, result.line[0]);  // no iteration finished in time
     result.line_length = 1;
   }
-  if (incumbent >= 0) {
-    const auto& c = im.joints[static_cast<std::size_t>(incumbent)];
+  if (im.used > 0) {
+    // The first joint action taken is the incumbent's (iteration 0 plays it).
+    const auto& c = im.joints[im.slots[0]];
+    std::copy(im.line_of(c), im.line_of(c) + c.length, result.incumbent);
+    result.incumbent_length = c.length;
     result.incumbent_mean = Impl::mean_of(c);
     result.incumbent_visits = c.n;
     result.incumbent_stddev = Impl::stddev_of(c);
