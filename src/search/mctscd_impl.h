@@ -145,13 +145,50 @@ struct Mctscd<G>::Impl {
     return h;
   }
 
-  // Mean for the player deciding at the parent; in-flight virtual losses count as losses.
+  // Mean for the player deciding at the parent; in-flight virtual losses count as losses. With
+  // minimax backups, blended with the child's minimax.
   double mean_for(const Node& c, Player mover) const noexcept {
     const double n = c.visits.load(std::memory_order_relaxed), vl = c.vloss.load(std::memory_order_relaxed);
     if (n + vl <= 0) return 0.0;
     double v = c.value_sum.load(std::memory_order_relaxed);
     if (mover == Player::kMin) v = -v;
-    return (v - vl) / (n + vl);
+    const double mean = (v - vl) / (n + vl);
+    if (params.minimax_weight <= 0 || n <= 0) return mean;
+    double mm = static_cast<double>(c.minimax.load(std::memory_order_relaxed));
+    if (mover == Player::kMin) mm = -mm;
+    return (1 - params.minimax_weight) * mean + params.minimax_weight * mm;
+  }
+
+  // Minimax backups: node `h` (just backed up) takes the max (kMax decides) or min (kMin) of
+  // its children's minimax over those with minimax_visits, else its own mean; with
+  // minimax_min_only a kMax node takes their visit-weighted mean.
+  void back_up_minimax(std::uint32_t h) noexcept {
+    Node& n = node(h);
+    const double visits = n.visits.load(std::memory_order_relaxed);
+    double mm = visits > 0 ? n.value_sum.load(std::memory_order_relaxed) / visits : 0.0;
+    if (n.player == Player::kMax && params.minimax_min_only) {
+      double sum = 0, weight = 0;
+      for (std::uint32_t c = n.first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
+        const Node& cn = node(c);
+        const double cv = cn.visits.load(std::memory_order_relaxed);
+        sum += cv * static_cast<double>(cn.minimax.load(std::memory_order_relaxed));
+        weight += cv;
+      }
+      if (weight > 0) mm = sum / weight;
+    } else if (n.player != Player::kNone) {
+      const bool maximise = n.player == Player::kMax;
+      bool any = false;
+      double best = 0;
+      for (std::uint32_t c = n.first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
+        const Node& cn = node(c);
+        if (cn.visits.load(std::memory_order_relaxed) < static_cast<std::uint32_t>(params.minimax_visits)) continue;
+        const double v = static_cast<double>(cn.minimax.load(std::memory_order_relaxed));
+        if (!any || (maximise ? v > best : v < best)) best = v;
+        any = true;
+      }
+      if (any) mm = best;
+    }
+    n.minimax.store(static_cast<float>(mm), std::memory_order_relaxed);
   }
 
   std::uint32_t best_child(std::uint32_t parent, bool ucb) noexcept {
@@ -318,6 +355,8 @@ struct Mctscd<G>::Impl {
       }
       if (vl) n.vloss.fetch_sub(vl, std::memory_order_relaxed);
     }
+    if (done && params.minimax_weight > 0)
+      for (int i = len - 1; i >= 0; --i) back_up_minimax(ws.path[i]);
     return done;
   }
 
@@ -474,7 +513,7 @@ struct Mctscd<G>::Impl {
     struct Entry {
       std::uint64_t hash;
       std::uint64_t visits;
-      double sum, sq_sum;
+      double sum, sq_sum, minimax_sum;  // minimax_sum: each tree's minimax times its visits
       std::uint32_t handle;
       std::uint64_t handle_visits;
     };
@@ -489,7 +528,7 @@ struct Mctscd<G>::Impl {
         const std::uint64_t v = node(c).visits.load(std::memory_order_relaxed);
         if (k == ne) {
           if (ne == 512) continue;
-          entries[ne++] = Entry{hsh, 0, 0.0, 0.0, c, v};
+          entries[ne++] = Entry{hsh, 0, 0.0, 0.0, 0.0, c, v};
         } else if (v > entries[k].handle_visits) {
           entries[k].handle = c;  // the tree that visited this move most continues the line
           entries[k].handle_visits = v;
@@ -497,12 +536,20 @@ struct Mctscd<G>::Impl {
         entries[k].visits += v;
         entries[k].sum += node(c).value_sum.load(std::memory_order_relaxed);
         entries[k].sq_sum += data(c).value_sq_sum.load(std::memory_order_relaxed);
+        entries[k].minimax_sum += static_cast<double>(v) * static_cast<double>(node(c).minimax.load(std::memory_order_relaxed));
       }
     }
+    // The value of a move (kMax's view): its mean, blended with its minimax when backed up.
+    auto value_of = [&](const Entry& e) {
+      const double nk = static_cast<double>(e.visits);
+      if (nk <= 0) return 0.0;
+      const double mean = e.sum / nk;
+      return params.minimax_weight > 0 ? (1 - params.minimax_weight) * mean + params.minimax_weight * e.minimax_sum / nk : mean;
+    };
     for (int k = 0; k < ne && result.n_children < MctscdResult<G>::kMaxChildren; ++k) {
       const double nk = static_cast<double>(entries[k].visits), mean = nk > 0 ? entries[k].sum / nk : 0.0;
       const double var = nk > 1 ? std::max(0.0, (entries[k].sq_sum - nk * mean * mean) / (nk - 1)) : 1.0;
-      result.children[result.n_children++] = {entries[k].hash, entries[k].visits, mean, std::sqrt(var)};
+      result.children[result.n_children++] = {entries[k].hash, entries[k].visits, value_of(entries[k]), std::sqrt(var)};
     }
     int best = -1;
     for (int k = 0; k < ne; ++k) {
@@ -511,7 +558,7 @@ struct Mctscd<G>::Impl {
         best = k;
         continue;
       }
-      const double mean = entries[k].sum / entries[k].visits, best_mean = entries[best].sum / entries[best].visits;
+      const double mean = value_of(entries[k]), best_mean = value_of(entries[best]);
       const bool better = params.final_choice == FinalChoice::kMostVisited
                               ? (entries[k].visits > entries[best].visits || (entries[k].visits == entries[best].visits && mean > best_mean))
                               : mean > best_mean;
@@ -519,7 +566,7 @@ struct Mctscd<G>::Impl {
     }
     if (best < 0) return kNullNode;
     game.load_move(data(entries[best].handle).move(), result.move);
-    result.value = entries[best].sum / static_cast<double>(entries[best].visits);
+    result.value = value_of(entries[best]);
     result.move_visits = entries[best].visits;
     return entries[best].handle;
   }

@@ -21,6 +21,8 @@ void MctscdParams::validate() const {
     bad("discount_per_10_frames", discount_per_10_frames, "must be in (0, 1]");
   if (threads < 1 || threads > 16) bad("threads", threads, "must be in 1..16");
   if (virtual_loss < 0 || virtual_loss > 100) bad("virtual_loss", virtual_loss, "must be in 0..100");
+  if (!(minimax_weight >= 0 && minimax_weight <= 1)) bad("minimax_weight", minimax_weight, "must be in [0, 1]");
+  if (minimax_visits < 1 || minimax_visits > 1000000) bad("minimax_visits", minimax_visits, "must be in 1..1000000");
   if (memory_cap_bytes < (std::size_t{1} << 20)) bad("memory_cap_bytes", memory_cap_bytes, "must be at least 1 MiB");
 }
 

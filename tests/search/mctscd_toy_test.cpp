@@ -1,15 +1,18 @@
 // MCTSCD on the toy durative game: convergence to the proven best move, determinism, budgets.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 
 #include "search/mctscd_impl.h"
 #include "staralgo/core/error.h"
 #include "staralgo/sched/executors.h"
 #include "toy/toy_game.h"
+#include "toy/two_pick_game.h"
 
 namespace staralgo::search {
 template class Mctscd<test::ToyGame>;
+template class Mctscd<test::TwoPickGame>;
 static_assert(DurativeGame<test::ToyGame>);
 
 namespace {
@@ -181,6 +184,63 @@ TEST(MctscdToy, TreeReuseKeepsTheMatchingSubtree) {
   EXPECT_EQ(other.search(s, SearchBudget::capped(100), ex).stats.reused_nodes, 0u);
 }
 
+
+// A trap: kMax picks 1 (one of the opponent's six replies refutes it: -1; the other five give
+// +1) or 2 (every reply gives 0.2). Minimax: 2. A mean over the opponent's replies flatters 1
+// until the refutation has nearly all the visits.
+test::TwoPickRules trap_rules() {
+  test::TwoPickRules r;
+  r.options[0] = 2;
+  r.options[1] = 6;
+  r.second = Player::kMin;
+  for (int b = 0; b < 6; ++b) {
+    r.value[0][b] = b == 0 ? -1.0 : 1.0;
+    r.value[1][b] = 0.2;
+  }
+  return r;
+}
+
+// The mean of a root child, kMax's view.
+double root_mean(const MctscdResult<test::TwoPickGame>& r, std::uint8_t pick) {
+  const test::TwoPickGame g(trap_rules());
+  for (int k = 0; k < r.n_children; ++k)
+    if (r.children[k].move_hash == g.move_hash(test::TwoPickMove{pick})) return r.children[k].mean;
+  return 99;
+}
+
+TEST(MctscdToy, MinimaxBackupsSeeTheRefutationThatMeansAverageAway) {
+  const test::TwoPickGame g(trap_rules());
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;  // every option at once
+  const auto plain = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(40), ex);
+  p.minimax_weight = 1.0;
+  p.minimax_visits = 1;
+  const auto minimax = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(40), ex);
+  ASSERT_TRUE(plain.has_move && minimax.has_move);
+  // Plain means: the refuted move's mean still averages the refutation with the five replies
+  // that lose (UCB1 finds the refutation, but its first visits stay in the mean).
+  EXPECT_GT(root_mean(plain, 1), -0.9);
+  // Minimax backups: the refuted move is worth its refutation, and the safe move is chosen.
+  EXPECT_NEAR(root_mean(minimax, 1), -1.0, 1e-6);
+  EXPECT_NEAR(root_mean(minimax, 2), 0.2, 1e-6);
+  EXPECT_EQ(minimax.move.pick, 2);
+  EXPECT_NEAR(minimax.value, 0.2, 1e-6);
+  // At the opponent's nodes only: the same here (the refutation is the opponent's move).
+  p.minimax_weight = 1.0;
+  p.minimax_min_only = true;
+  const auto min_only = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(40), ex);
+  EXPECT_NEAR(root_mean(min_only, 1), -1.0, 1e-6);
+  EXPECT_EQ(min_only.move.pick, 2);
+  p.minimax_min_only = false;
+  p.minimax_weight = 0.5;
+  const auto half = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(40), ex);
+  // Half weight: between the two.
+  EXPECT_LT(root_mean(half, 1), root_mean(plain, 1) + 1e-9);
+  EXPECT_GT(root_mean(half, 1), -1.0);
+  EXPECT_EQ(half.move.pick, 2);
+}
+
 TEST(MctscdToy, ParamsValidateNamesTheField) {
   MctscdParams p;
   p.epsilon = 2;
@@ -190,6 +250,12 @@ TEST(MctscdToy, ParamsValidateNamesTheField) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("epsilon"), std::string::npos);
   }
+  p = MctscdParams{};
+  p.minimax_weight = std::nan("");
+  EXPECT_THROW(p.validate(), InvalidArgument);
+  p.minimax_weight = 0.5;
+  p.minimax_visits = 0;
+  EXPECT_THROW(p.validate(), InvalidArgument);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "search/naive_mc_impl.h"
 #include "staralgo/core/error.h"
 #include "toy/toy_game.h"
+#include "toy/two_pick_game.h"
 
 namespace staralgo::test {
 
@@ -15,52 +16,18 @@ namespace staralgo::test {
 // options 1 and 2 look equally good (a mean of 0.5 against uniform partners): only the joint
 // statistics tell that the two must pick 2 together. The most probable pick is 1 (the
 // incumbent: "keep doing what you do").
-struct CoordState {
-  int picked = 0;
-  int pick[2] = {0, 0};
-  Frame frame = 0;
+inline TwoPickRules coordination_rules() {
+  TwoPickRules r;
+  r.options[0] = r.options[1] = 3;
+  r.second = Player::kMax;
+  for (int a = 1; a <= 3; ++a)
+    for (int b = 1; b <= 3; ++b) r.value[a - 1][b - 1] = a == 2 && b == 2 ? 1.0 : a == 1 || b == 1 ? 0.5 : 0.0;
+  return r;
+}
+struct CoordGame : TwoPickGame {
+  CoordGame() : TwoPickGame(coordination_rules()) {}
 };
-struct CoordMoves {
-  int n = 3;
-};
-struct CoordMove {
-  std::uint8_t pick = 1;
-};
-
-class CoordGame {
- public:
-  using State = CoordState;
-  using Moves = CoordMoves;
-  using Move = CoordMove;
-  Player to_move(const State& s) const noexcept { return s.picked < 2 ? Player::kMax : Player::kNone; }
-  bool terminal(const State& s) const noexcept { return s.picked >= 2 && s.frame > 0; }
-  Frame frame(const State& s) const noexcept { return s.frame; }
-  void advance(State& s, Frame) const noexcept {
-    if (s.picked >= 2) s.frame = 1;
-  }
-  void moves(const State&, Player, Moves& out) const noexcept { out.n = 3; }
-  std::uint64_t move_count(const Moves& m) const noexcept { return static_cast<std::uint64_t>(m.n); }
-  void decode(const Moves&, std::uint64_t i, Move& out) const noexcept { out.pick = static_cast<std::uint8_t>(i + 1); }
-  void sample_uniform(const Moves& m, Rng& rng, Move& out) const noexcept { out.pick = static_cast<std::uint8_t>(1 + rng.below(m.n)); }
-  void sample_policy(const State&, const Moves& m, Rng& rng, Move& out) const noexcept { sample_uniform(m, rng, out); }
-  void most_probable(const State&, const Moves&, Move& out) const noexcept { out.pick = 1; }
-  void apply(State& s, const Moves&, const Move& m) const noexcept { s.pick[s.picked++] = m.pick; }
-  double value(const State& s) const noexcept {
-    if (s.pick[0] == 2 && s.pick[1] == 2) return 1.0;
-    return s.pick[0] == 1 || s.pick[1] == 1 ? 0.5 : 0.0;
-  }
-  std::uint64_t move_hash(const Move& m) const noexcept { return 0x9E37u + m.pick; }
-  std::size_t state_bytes(const State&) const noexcept { return sizeof(State); }
-  void store_state(const State& s, void* out) const noexcept { std::memcpy(out, &s, sizeof s); }
-  void load_state(const void* in, State& s) const noexcept { std::memcpy(&s, in, sizeof s); }
-  std::size_t move_bytes(const Move&) const noexcept { return sizeof(Move); }
-  void store_move(const Move& m, void* out) const noexcept { std::memcpy(out, &m, sizeof m); }
-  void load_move(const void* in, Move& m) const noexcept { std::memcpy(&m, in, sizeof m); }
-  std::uint64_t state_key(const State& s) const noexcept { return state_hash(s); }
-  std::uint64_t state_hash(const State& s) const noexcept {
-    return static_cast<std::uint64_t>(s.picked) * 131 + static_cast<std::uint64_t>(s.pick[0]) * 17 + static_cast<std::uint64_t>(s.pick[1]);
-  }
-};
+using CoordState = TwoPickState;
 
 }  // namespace staralgo::test
 

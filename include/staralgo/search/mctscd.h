@@ -23,6 +23,10 @@
 // the budget is wall-clock and/or iterations; values never NaN; no duplicate children; exact
 // UCB1; trees reused across frames; root- and tree-parallel workers; arena storage.
 //
+// Minimax backups (MctscdParams::minimax_weight): Lanctot, Winands, Pepels and Sturtevant,
+// "Monte Carlo Tree Search with Heuristic Evaluations using Implicit Minimax Backups" (CIG 2014),
+// with the nodes' own playout means in place of a static heuristic at the frontier.
+//
 // Parallel modes: root — one tree per worker (seeds root_seed + worker), merged at the root by
 // summing visits and values of equal moves; tree — one shared tree, lock-free (see node.h for the
 // memory-ordering contract). Iteration-capped runs are deterministic for 1 worker and for root
@@ -61,6 +65,17 @@ struct MctscdParams {
   std::uint64_t seed = 1;
   std::size_t memory_cap_bytes = std::size_t{256} << 20;  ///< all arenas together
   bool reuse_tree = true;            ///< keep the subtree matching the next observed root
+  /// Minimax backups (0: off): a node also keeps the minimax of its children's backed-up values
+  /// (max where kMax decides, min where kMin does; its mean while no child has minimax_visits),
+  /// and the tree policy, the final choice and the root means read
+  /// (1 - w) * mean + w * minimax. A mean averages the opponent's bad replies with its good ones;
+  /// the minimax does not.
+  double minimax_weight = 0.0;
+  int minimax_visits = 4;            ///< visits a child needs before its minimax counts
+  /// Minimax backups at kMin's nodes only: kMax's nodes back up the visit-weighted mean of
+  /// their children's values (pessimistic about the opponent's answer, not optimistic about
+  /// our own noisy best).
+  bool minimax_min_only = false;
   /// Throws InvalidArgument naming the bad field.
   void validate() const;
 };
@@ -82,7 +97,7 @@ struct MctscdResult {
   struct Child {
     std::uint64_t move_hash = 0;
     std::uint64_t visits = 0;
-    double mean = 0;    ///< kMax's view
+    double mean = 0;    ///< kMax's view (blended with the minimax when minimax_weight > 0)
     double stddev = 1;  ///< of the backed-up values (1 with fewer than two visits)
   };
   Child children[kMaxChildren];

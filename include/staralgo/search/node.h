@@ -11,7 +11,7 @@
 // the same size on 32- and 64-bit builds. A whole tree is released by resetting the pools.
 //
 // Memory-ordering contract (tree-parallel search):
-//  * visits, vloss and value_sum are relaxed atomics. A reader may see a visit count and a value
+//  * visits, vloss, value_sum and minimax are relaxed atomics. A reader may see a visit count and a value
 //    sum from different moments (a torn pair); selection is a heuristic and tolerates it, as in
 //    KataGo's and Leela Zero's nodes. Backup adds with relaxed fetch_add, so no update is lost.
 //  * A child is fully written (its NodeData, state and move bytes, next_sibling, player, depth)
@@ -44,6 +44,8 @@ struct Node {
   std::atomic<std::uint16_t> n_children{0};
   Player player = Player::kNone;  ///< who decides here; kNone for a leaf (terminal or horizon)
   std::uint8_t depth = 0;
+  /// Minimax backups (MctscdParams::minimax_weight): kMax's minimax of the children's values.
+  std::atomic<float> minimax{0.0f};
 };
 static_assert(sizeof(Node) <= 32, "the hot node must stay within 32 bytes");
 static_assert(std::is_trivially_destructible_v<Node>);

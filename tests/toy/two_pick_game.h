@@ -1,0 +1,78 @@
+// Two-pick games: two decisions at frame 0, then the game ends with a value read from a table —
+// the smallest games on which a search's statistics can be checked against a known answer.
+//
+// The first pick is kMax's, among `options[0]`; the second is `second`'s (kMax again: two squads
+// of one side deciding together; kMin: the opponent's answer), among `options[1]`. The value
+// (kMax's view) of picks (a, b), 1-based, is value[a - 1][b - 1]. The most probable pick is 1.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "staralgo/core/rng.h"
+#include "staralgo/core/types.h"
+
+namespace staralgo::test {
+
+struct TwoPickState {
+  int picked = 0;
+  int pick[2] = {0, 0};
+  Frame frame = 0;
+};
+struct TwoPickMoves {
+  int n = 1;
+};
+struct TwoPickMove {
+  std::uint8_t pick = 1;
+};
+
+struct TwoPickRules {
+  static constexpr int kMaxOptions = 8;
+  int options[2] = {1, 1};
+  Player second = Player::kMax;
+  double value[kMaxOptions][kMaxOptions] = {};
+};
+
+class TwoPickGame {
+ public:
+  using State = TwoPickState;
+  using Moves = TwoPickMoves;
+  using Move = TwoPickMove;
+
+  explicit TwoPickGame(const TwoPickRules& rules) : rules_(rules) {}
+
+  Player to_move(const State& s) const noexcept {
+    return s.picked == 0 ? Player::kMax : s.picked == 1 ? rules_.second : Player::kNone;
+  }
+  bool terminal(const State& s) const noexcept { return s.picked >= 2 && s.frame > 0; }
+  Frame frame(const State& s) const noexcept { return s.frame; }
+  void advance(State& s, Frame) const noexcept {
+    if (s.picked >= 2) s.frame = 1;
+  }
+  void moves(const State& s, Player, Moves& out) const noexcept { out.n = rules_.options[s.picked < 2 ? s.picked : 1]; }
+  std::uint64_t move_count(const Moves& m) const noexcept { return static_cast<std::uint64_t>(m.n); }
+  void decode(const Moves&, std::uint64_t i, Move& out) const noexcept { out.pick = static_cast<std::uint8_t>(i + 1); }
+  void sample_uniform(const Moves& m, Rng& rng, Move& out) const noexcept {
+    out.pick = static_cast<std::uint8_t>(1 + rng.below(static_cast<std::uint64_t>(m.n)));
+  }
+  void sample_policy(const State&, const Moves& m, Rng& rng, Move& out) const noexcept { sample_uniform(m, rng, out); }
+  void most_probable(const State&, const Moves&, Move& out) const noexcept { out.pick = 1; }
+  void apply(State& s, const Moves&, const Move& m) const noexcept { s.pick[s.picked++] = m.pick; }
+  double value(const State& s) const noexcept { return s.picked < 2 ? 0.0 : rules_.value[s.pick[0] - 1][s.pick[1] - 1]; }
+  std::uint64_t move_hash(const Move& m) const noexcept { return 0x9E37u + m.pick; }
+  std::size_t state_bytes(const State&) const noexcept { return sizeof(State); }
+  void store_state(const State& s, void* out) const noexcept { std::memcpy(out, &s, sizeof s); }
+  void load_state(const void* in, State& s) const noexcept { std::memcpy(&s, in, sizeof s); }
+  std::size_t move_bytes(const Move&) const noexcept { return sizeof(Move); }
+  void store_move(const Move& m, void* out) const noexcept { std::memcpy(out, &m, sizeof m); }
+  void load_move(const void* in, Move& m) const noexcept { std::memcpy(&m, in, sizeof m); }
+  std::uint64_t state_key(const State& s) const noexcept { return state_hash(s); }
+  std::uint64_t state_hash(const State& s) const noexcept {
+    return static_cast<std::uint64_t>(s.picked) * 131 + static_cast<std::uint64_t>(s.pick[0]) * 17 + static_cast<std::uint64_t>(s.pick[1]);
+  }
+
+ private:
+  TwoPickRules rules_;
+};
+
+}  // namespace staralgo::test
