@@ -37,6 +37,14 @@ struct Settings {
   /// NaiveMC's combinatorial bandit (true; search/naive_mc.h).
   bool naive_root = false;
   search::NaiveMcParams naive;
+  /// Unset: over scripts, minimax backups at the opponent's nodes with weight 0.5 (measured
+  /// stronger against Negamax than plain means, than both kinds of node and than weight 1:
+  /// results.md); over orders the engine's (off).
+  std::optional<double> minimax;
+  std::optional<bool> minimax_min_only;
+  /// Over scripts: a later squad takes the line's move only when its node has this many
+  /// visits (else it keeps its script).
+  int line_visits = 8;
 };
 
 const ParamSchema<Settings>& schema() {
@@ -80,8 +88,16 @@ const ParamSchema<Settings>& schema() {
         throw InvalidArgument(fmt::format("key 'memory_mb' = {}: this build can address at most {} MiB", v.integer, kMaxMb));
       x.engine.memory_cap_bytes = static_cast<std::size_t>(v.integer) << 20;
     });
+    t.number("minimax", 0, 1, "minimax backups: the weight of a node's minimax beside its mean (0: plain means; auto: 0.5 over scripts, 0 over orders)",
+             [](Settings& x) -> auto& { return x.minimax; });
+    t.number("minimax_visits", 1, 1000000, "minimax backups: visits a child needs before its minimax counts",
+             [](Settings& x) -> auto& { return x.engine.minimax_visits; });
+    t.choice<bool>("minimax_at", "minimax backups: at every node, or at the opponent's only, ours backing up means (auto: min over scripts, both over orders)",
+                   {{"both", false}, {"min", true}}, [](Settings& x) -> auto& { return x.minimax_min_only; });
     t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
+    t.number("line_visits", 1, 1000000, "scripts: visits a later squad's node needs for the squad to take the line's move (else it keeps its script)",
+             [](Settings& x) -> auto& { return x.line_visits; });
     t.flag("per_squad", "scripts: one search per squad with its share of the budget", [](Settings& x) -> auto& { return x.per_squad; });
     t.choice<bool>("root", "scripts: the root's joint decision by a tree over the squads in turn, or NaiveMC's combinatorial bandit (one thread)",
                    {{"tree", false}, {"naive", true}}, [](Settings& x) -> auto& { return x.naive_root; });
@@ -111,9 +127,10 @@ class MctscdStrategy final : public Strategy {
 
 class PortfolioMctscdStrategy final : public Strategy {
  public:
-  PortfolioMctscdStrategy(const StrategyContext& c, const search::MctscdParams& p, const model::PortfolioParams& portfolio, bool per_squad)
+  PortfolioMctscdStrategy(const StrategyContext& c, const search::MctscdParams& p, const model::PortfolioParams& portfolio, bool per_squad,
+                          int line_visits)
       : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), stability_(portfolio.stability),
-        infer_(portfolio.infer_opponent), per_squad_(per_squad) {}
+        infer_(portfolio.infer_opponent), per_squad_(per_squad), min_line_visits_(static_cast<std::uint64_t>(line_visits)) {}
   void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
     model::GameState start = root;
     if (infer_) game_.infer_scripts(start, Player::kMin);
@@ -181,11 +198,10 @@ class PortfolioMctscdStrategy final : public Strategy {
   // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
   // the planner; hold when it has none) unless the search's choice beats it by `stability`
   // standard errors of the difference of their means. Later squads take the line's move only
-  // when its node has at least kMinLineVisits visits (else they keep their script).
-  static constexpr std::uint64_t kMinLineVisits = 8;
+  // when its node has at least min_line_visits_ visits (else they keep their script).
   void keep_previous(const model::GameState& root, search::MctscdResult<PortfolioGame>& r) noexcept {
     for (int i = 1; i < r.line_length; ++i)
-      if (r.line_visits[i] < kMinLineVisits) {
+      if (r.line_visits[i] < min_line_visits_) {
         r.line_length = i;
         break;
       }
@@ -220,6 +236,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   double stability_;
   bool infer_;
   bool per_squad_;
+  std::uint64_t min_line_visits_;
 };
 
 // The root's joint decision by NaiveMC: every squad at the root frame at once. Plan stability
@@ -268,6 +285,8 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
   const bool scripts = st.actions == ActionSpace::kScripts;
   p.tree_policy = st.tree_policy.value_or(scripts ? search::TreePolicy::kUcb1 : p.tree_policy);
   p.horizon_frames = st.horizon.value_or(scripts ? Frame{720} : p.horizon_frames);
+  p.minimax_weight = st.minimax.value_or(scripts ? 0.5 : p.minimax_weight);
+  p.minimax_min_only = st.minimax_min_only.value_or(scripts ? true : p.minimax_min_only);
   if (scripts && st.naive_root) {
     search::NaiveMcParams np = st.naive;
     np.horizon_frames = p.horizon_frames;
@@ -275,7 +294,7 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
     np.seed = p.seed;
     return std::make_unique<PortfolioNaiveStrategy>(c, np, st.portfolio);
   }
-  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad);
+  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad, st.line_visits);
   return std::make_unique<MctscdStrategy>(c.game, p);
 }
 
