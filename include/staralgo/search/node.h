@@ -5,7 +5,8 @@
 //   | Arena (blocks)    |--chunks of---> | visits  vloss  value_sum |    | move_hash        |
 //   | node chunk table  |  2048 nodes    | first_child next_sibling |    | bytes -> move,   |
 //   | data chunk table  |                | n_children player depth  |    |          state   |
-//   +-------------------+                +--------------------------+    +------------------+
+//   +-------------------+                | minimax                  |    +------------------+
+//                                        +--------------------------+
 //
 // A node is named by a 32-bit handle: worker (6 bits) and index in that worker's pool (26 bits),
 // the same size on 32- and 64-bit builds. A whole tree is released by resetting the pools.
