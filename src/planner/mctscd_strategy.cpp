@@ -37,9 +37,9 @@ struct Settings {
   /// NaiveMC's combinatorial bandit (true; search/naive_mc.h).
   bool naive_root = false;
   search::NaiveMcParams naive;
-  /// Unset: over scripts, minimax backups at the opponent's nodes with weight 0.5 (measured
-  /// stronger against Negamax than plain means, than both kinds of node and than weight 1:
-  /// results.md); over orders the engine's (off).
+  /// Unset: over scripts, minimax backups at the opponent's nodes with weight 0.5 (against
+  /// Negamax it scored above plain means by about 0.03, inside single runs' spread, and above
+  /// backups at both kinds of node and weight 1: results.md); over orders the engine's (off).
   std::optional<double> minimax;
   std::optional<bool> minimax_min_only;
   /// Over scripts: a later squad takes the line's move only when its node has this many
