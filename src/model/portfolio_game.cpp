@@ -97,6 +97,11 @@ void PortfolioGame::playout_step(State& s, Player p, Moves& buf, Rng& rng) const
     buf.n = portfolio_.options(s, buf.squad, buf.option, buf.actions);
     sample_uniform(buf, rng, mv);
   }
+  if (params_.long_moves && mv.pick < buf.n)
+    for (int k = 0; k < buf.squad.n; ++k) {
+      Action& a = buf.actions[mv.pick * buf.squad.n + k];
+      if (a.order == Order::kMove) a.target = portfolio_.long_move(s, buf.squad.members[k], a.target, mv.option.goal);
+    }
   apply(s, buf, mv);
 }
 

@@ -304,6 +304,30 @@ Action ScriptPortfolio::member_action(const GameState& s, int gi, bool fight, Re
   return best == kNoRegion ? idle : Action{Order::kMove, best};
 }
 
+RegionId ScriptPortfolio::long_move(const GameState& s, int gi, RegionId first, RegionId goal) const noexcept {
+  const ForwardModel& fm = *model_;
+  const Group& g = s.group(gi);
+  auto enemies_in = [&](RegionId r) {
+    for (const Group& e : s.groups())
+      if (e.player != g.player && e.region == r && e.count > 0) return true;
+    return false;
+  };
+  RegionId at = first;
+  for (int hop = 0; hop < kMaxLongMoveHops && at != goal && !enemies_in(at); ++hop) {
+    const auto nb = g.is_flyer() ? fm.graph().air_neighbours(at) : fm.graph().neighbours(at);
+    const std::size_t moves = std::min<std::size_t>(nb.size(), kMaxActionsPerGroup - 1);
+    RegionId best = kNoRegion;
+    float best_d = distance(g.is_flyer(), at, goal);
+    for (std::size_t i = 0; i < moves; ++i) {
+      const float d = distance(g.is_flyer(), nb[i], goal);
+      if (d < best_d) best_d = d, best = nb[i];
+    }
+    if (best == kNoRegion || fm.travel_frames(g, best) >= kFrameNever) break;
+    at = best;
+  }
+  return at;
+}
+
 bool ScriptPortfolio::option_for(const GameState& s, const Squad& q, Script script, ScriptOption& out, Action* actions) const noexcept {
   const int sc = static_cast<int>(script);
   if (q.n == 0 || sc <= 0 || sc >= kScriptCount || !(params_.enabled & (1u << sc))) return false;

@@ -94,6 +94,14 @@ const ParamSchema<Settings>& schema() {
              [](Settings& x) -> auto& { return x.engine.minimax_visits; });
     t.choice<bool>("minimax_at", "minimax backups: at every node, or at the opponent's only, ours backing up means (auto: min over scripts, both over orders)",
                    {{"both", false}, {"min", true}}, [](Settings& x) -> auto& { return x.minimax_min_only; });
+    t.number("quiet", 0, 86400, "quiet extension: frames a playout goes on while nothing has happened at the horizon (0: off)",
+             [](Settings& x) -> auto& { return x.engine.quiet_extension_frames; });
+    t.number("quiet_max", 0, 86400, "quiet extension: no playout runs more than this many frames past the root",
+             [](Settings& x) -> auto& { return x.engine.quiet_max_frames; });
+    t.number("quiet_eps", 0, 1, "quiet extension: a value within this of the root's counts as nothing happened",
+             [](Settings& x) -> auto& { return x.engine.quiet_epsilon; });
+    t.flag("crn", "common random numbers: the k-th playouts below siblings draw the same numbers",
+           [](Settings& x) -> auto& { return x.engine.common_random; });
     t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     t.number("line_visits", 1, 1000000, "scripts: visits a later squad's node needs for the squad to take the line's move (else it keeps its script)",

@@ -46,6 +46,8 @@ struct Mctscd<G>::Impl {
 
   struct Worker {
     Rng rng;
+    Rng playout_rng;  ///< common_random: reseeded per playout from the leaf's depth and visits
+    std::uint64_t salt = 0;  ///< common_random: this search's and worker's share of the seed
     State state, scratch;
     Moves moves;
     Move move;
@@ -68,6 +70,8 @@ struct Mctscd<G>::Impl {
   // Per-search shared state.
   Stopper stopper;  // worker 0 keeps the time
   Frame root_frame = 0, limit_frame = 0;
+  Frame quiet_limit = 0;   // quiet extension: no playout runs past this frame
+  double root_value = 0;   // quiet extension: the root's undiscounted value
   int n_workers = 1;
   std::uint64_t searches = 0;  // calls so far: successive searches draw fresh random streams
 
@@ -315,11 +319,25 @@ struct Mctscd<G>::Impl {
   }
 
   // Default-policy playout from ws.state; false when the deadline cut it short.
-  bool playout(int w, Worker& ws, double& value) noexcept {
+  bool playout(int w, std::uint32_t leaf, Worker& ws, double& value) noexcept {
     State& s = ws.state;
+    Rng* rng = &ws.rng;
+    if (params.common_random) {
+      // The k-th playout below any node at this depth: siblings draw the same numbers.
+      const Node& n = node(leaf);
+      ws.playout_rng.reseed(ws.salt, (static_cast<std::uint64_t>(n.depth) << 32) | n.visits.load(std::memory_order_relaxed));
+      rng = &ws.playout_rng;
+    }
     // The stopper decides when the clock is actually read (worker 0 keeps the time).
-    if (!play_out(game, s, ws.moves, ws.move, ws.rng, limit_frame, params.informed_playouts, [&] { return stopper.check(w == 0); }))
+    if (!play_out(game, s, ws.moves, ws.move, *rng, limit_frame, params.informed_playouts, [&] { return stopper.check(w == 0); }))
       return false;
+    // Quiet extension: nothing happened by the horizon; play on until something does.
+    for (Frame limit = limit_frame; params.quiet_extension_frames > 0 && limit < quiet_limit && game.frame(s) >= limit &&
+                                    std::abs(game.value(s) - root_value) <= params.quiet_epsilon;) {
+      limit = std::min(quiet_limit, frame_add(limit, params.quiet_extension_frames));
+      if (!play_out(game, s, ws.moves, ws.move, *rng, limit, params.informed_playouts, [&] { return stopper.check(w == 0); }))
+        return false;
+    }
     value = discounted_value(game, s, root_frame, params.discount_per_10_frames);
     ++ws.playouts;
     return true;
@@ -345,7 +363,7 @@ struct Mctscd<G>::Impl {
     }
     ws.max_depth = std::max(ws.max_depth, static_cast<int>(node(h).depth));
     double value = 0;
-    const bool done = playout(w, ws, value);
+    const bool done = playout(w, h, ws, value);
     for (int i = 0; i < len; ++i) {
       Node& n = node(ws.path[i]);
       if (done) {
@@ -456,6 +474,7 @@ struct Mctscd<G>::Impl {
       pools[w]->set_cap(cap_per_worker);
       auto& ws = *workers[w];
       ws.rng.reseed(params.seed + searches * 0x9E3779B97F4A7C15ull, static_cast<std::uint64_t>(w));
+      ws.salt = (params.seed + searches * 0x9E3779B97F4A7C15ull) ^ (static_cast<std::uint64_t>(w) + 1) * 0xD1B54A32D192ED03ull;
       ws.iterations = ws.playouts = 0;
       ws.max_depth = 0;
       ws.capped = ws.aborted = false;
@@ -641,6 +660,8 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   im.stopper.start(budget);
   im.root_frame = game.frame(root_state);
   im.limit_frame = frame_add(im.root_frame, params_.horizon_frames);
+  im.quiet_limit = std::max(im.limit_frame, frame_add(im.root_frame, params_.quiet_max_frames));
+  im.root_value = game.value(root_state);
   result.stats.workers = n;
 
   // 1. The root: answer at once when the game is over or there is nothing to choose.

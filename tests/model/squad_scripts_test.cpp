@@ -169,6 +169,66 @@ TEST(SquadScripts, MemberActionIsTheLegalActionThatServesTheOption) {
   EXPECT_GT(retreats, 100);
 }
 
+TEST(SquadScripts, ALongMoveWalksOnUntilTheFirstRegionWithEnemies) {
+  ModelFixture f;
+  ScriptPortfolio p(*f.fm);
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+  f.add(s, Player::kMax, "Terran_Marine", 12, 0);
+  f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+  f.fm->normalize_root(s);
+  const int marines = 1;
+  const Action first = p.member_action(s, marines, true, 15);
+  ASSERT_EQ(first.order, Order::kMove);
+  // Nothing on the way: the walk goes on to the goal.
+  EXPECT_EQ(p.long_move(s, marines, first.target, 15), 15);
+  // The goal itself, or a region with enemies, is where a walk ends.
+  EXPECT_EQ(p.long_move(s, marines, 15, 15), 15);
+  GameState blocked = s;
+  f.add(blocked, Player::kMin, "Zerg_Zergling", 2, first.target);
+  EXPECT_EQ(p.long_move(blocked, marines, first.target, 15), first.target);
+  // An enemy one region further: the walk stops there, one step nearer the goal.
+  GameState s2 = s;
+  s2.group(marines).region = first.target;
+  const Action second = p.member_action(s2, marines, true, 15);
+  ASSERT_EQ(second.order, Order::kMove);
+  GameState later = s;
+  f.add(later, Player::kMin, "Zerg_Zergling", 2, second.target);
+  EXPECT_EQ(p.long_move(later, marines, first.target, 15), second.target);
+  EXPECT_LT(f.graph.ground_distance(second.target, 15), f.graph.ground_distance(first.target, 15));
+}
+
+TEST(PortfolioGame, LongMovesMakePlayoutsOfFewerDecisions) {
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  PortfolioParams pp;
+  auto decisions = [&](bool long_moves) {
+    pp.long_moves = long_moves;
+    PortfolioGame game(*f.fm, eval, pp);
+    long total = 0;
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+      GameState s = f.typical();
+      game.infer_scripts(s, Player::kMin);
+      SquadChoices buf;
+      Rng rng(seed, 0);
+      const Frame limit = s.frame() + 1440;
+      for (int guard = 0; guard < 10000 && s.frame() < limit; ++guard) {
+        const Player pl = game.to_move(s);
+        if (pl == Player::kNone) {
+          if (game.terminal(s)) break;
+          game.advance(s, limit);
+          continue;
+        }
+        game.playout_step(s, pl, buf, rng);
+        ++total;
+      }
+    }
+    return total;
+  };
+  const long short_walks = decisions(false), long_walks = decisions(true);
+  EXPECT_LT(long_walks, short_walks * 9 / 10) << long_walks << " vs " << short_walks;
+}
+
 TEST(SquadScripts, StrengthRatioFavoursTheLargerArmy) {
   ModelFixture f;
   ScriptPortfolio p(*f.fm);

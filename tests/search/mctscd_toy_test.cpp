@@ -1,7 +1,9 @@
 // MCTSCD on the toy durative game: convergence to the proven best move, determinism, budgets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <thread>
 
 #include "search/mctscd_impl.h"
@@ -241,6 +243,114 @@ TEST(MctscdToy, MinimaxBackupsSeeTheRefutationThatMeansAverageAway) {
   EXPECT_EQ(half.move.pick, 2);
 }
 
+// Two moves 0.1 apart, each followed by a die (the playout's draw among eight) worth up to
+// 0.8 either way: the dice hide the move from a few playouts unless siblings share them.
+test::TwoPickRules dice_rules() {
+  test::TwoPickRules r;
+  r.options[0] = 2;
+  r.options[1] = 8;
+  r.second = Player::kMax;
+  const double die[8] = {-0.8, -0.5, -0.3, -0.1, 0.1, 0.3, 0.5, 0.8};
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 8; ++b) r.value[a][b] = 0.1 * a + die[b];
+  return r;
+}
+
+TEST(MctscdToy, CommonRandomNumbersLetSiblingsShareTheirDice) {
+  const test::TwoPickGame g(dice_rules());
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;      // both moves at once
+  p.max_depth = 1;   // the die is always the playout's
+  p.final_choice = FinalChoice::kBestMean;
+  p.exploration_c = 10;  // visits shared evenly, so means are over the same dice
+  int plain_right = 0, crn_right = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    p.seed = seed;
+    p.common_random = false;
+    plain_right += Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(8), ex).move.pick == 2;
+    p.common_random = true;
+    const auto r = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(8), ex);
+    crn_right += r.move.pick == 2;
+    // Four playouts each: the k-th of both moves threw the same die, so the means differ by
+    // the move's worth exactly.
+    ASSERT_EQ(r.n_children, 2);
+    ASSERT_EQ(r.children[0].visits, 4u);
+    ASSERT_EQ(r.children[1].visits, 4u);
+    EXPECT_NEAR(std::abs(r.children[0].mean - r.children[1].mean), 0.1, 1e-9) << "seed " << seed;
+  }
+  EXPECT_EQ(crn_right, 40);
+  EXPECT_LT(plain_right, 36) << plain_right;  // independent dice: four throws often hide a 0.1 edge
+}
+
+// One pick at frame 0 whose consequence shows only at frame 1,000: +0.5 for pick 2, -0.5 for
+// pick 1, and 0 (nothing has happened) before.
+struct LateState {
+  int pick = 0;
+  Frame frame = 0;
+};
+struct LateMoves {
+  int n = 2;
+};
+struct LateMove {
+  std::uint8_t pick = 1;
+};
+class LateGame {
+ public:
+  using State = LateState;
+  using Moves = LateMoves;
+  using Move = LateMove;
+  Player to_move(const State& s) const noexcept { return s.pick == 0 ? Player::kMax : Player::kNone; }
+  bool terminal(const State& s) const noexcept { return s.frame >= 1000; }
+  Frame frame(const State& s) const noexcept { return s.frame; }
+  void advance(State& s, Frame limit) const noexcept { s.frame = std::min<Frame>(1000, std::max(limit, s.frame)); }
+  void moves(const State&, Player, Moves& out) const noexcept { out.n = 2; }
+  std::uint64_t move_count(const Moves& m) const noexcept { return static_cast<std::uint64_t>(m.n); }
+  void decode(const Moves&, std::uint64_t i, Move& out) const noexcept { out.pick = static_cast<std::uint8_t>(i + 1); }
+  void sample_uniform(const Moves& m, Rng& rng, Move& out) const noexcept {
+    out.pick = static_cast<std::uint8_t>(1 + rng.below(static_cast<std::uint64_t>(m.n)));
+  }
+  void sample_policy(const State&, const Moves& m, Rng& rng, Move& out) const noexcept { sample_uniform(m, rng, out); }
+  void most_probable(const State&, const Moves&, Move& out) const noexcept { out.pick = 1; }
+  void apply(State& s, const Moves&, const Move& m) const noexcept { s.pick = m.pick; }
+  double value(const State& s) const noexcept { return s.frame < 1000 || s.pick == 0 ? 0.0 : s.pick == 2 ? 0.5 : -0.5; }
+  std::uint64_t move_hash(const Move& m) const noexcept { return 0x51u + m.pick; }
+  std::size_t state_bytes(const State&) const noexcept { return sizeof(State); }
+  void store_state(const State& s, void* out) const noexcept { std::memcpy(out, &s, sizeof s); }
+  void load_state(const void* in, State& s) const noexcept { std::memcpy(&s, in, sizeof s); }
+  std::size_t move_bytes(const Move&) const noexcept { return sizeof(Move); }
+  void store_move(const Move& m, void* out) const noexcept { std::memcpy(out, &m, sizeof m); }
+  void load_move(const void* in, Move& m) const noexcept { std::memcpy(&m, in, sizeof m); }
+  std::uint64_t state_key(const State& s) const noexcept { return state_hash(s); }
+  std::uint64_t state_hash(const State& s) const noexcept { return static_cast<std::uint64_t>(s.pick) * 7919 + static_cast<std::uint64_t>(s.frame); }
+};
+static_assert(DurativeGame<LateGame>);
+
+TEST(MctscdToy, AQuietExtensionValuesAChoiceByConsequencesPastTheHorizon) {
+  const LateGame g;
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;
+  p.horizon_frames = 400;
+  p.discount_per_10_frames = 1.0;
+  p.final_choice = FinalChoice::kBestMean;
+  const auto flat = Mctscd<LateGame>(g, p).search(LateState{}, SearchBudget::capped(20), ex);
+  ASSERT_EQ(flat.n_children, 2);
+  // The horizon falls before anything happens: both choices are worth nothing.
+  EXPECT_EQ(flat.children[0].mean, 0.0);
+  EXPECT_EQ(flat.children[1].mean, 0.0);
+  p.quiet_extension_frames = 400;
+  p.quiet_max_frames = 800;  // not far enough
+  const auto short_ext = Mctscd<LateGame>(g, p).search(LateState{}, SearchBudget::capped(20), ex);
+  EXPECT_EQ(short_ext.children[0].mean, 0.0);
+  p.quiet_max_frames = 1200;
+  const auto ext = Mctscd<LateGame>(g, p).search(LateState{}, SearchBudget::capped(20), ex);
+  ASSERT_EQ(ext.n_children, 2);
+  EXPECT_EQ(ext.move.pick, 2);
+  EXPECT_NEAR(ext.value, 0.5, 1e-9);
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(std::abs(ext.children[k].mean), 0.5, 1e-9);
+}
+
 TEST(MctscdToy, ParamsValidateNamesTheField) {
   MctscdParams p;
   p.epsilon = 2;
@@ -255,6 +365,12 @@ TEST(MctscdToy, ParamsValidateNamesTheField) {
   EXPECT_THROW(p.validate(), InvalidArgument);
   p.minimax_weight = 0.5;
   p.minimax_visits = 0;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+  p.minimax_visits = 4;
+  p.quiet_extension_frames = -1;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+  p.quiet_extension_frames = 0;
+  p.quiet_epsilon = std::nan("");
   EXPECT_THROW(p.validate(), InvalidArgument);
 }
 

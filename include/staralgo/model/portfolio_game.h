@@ -76,6 +76,11 @@ struct PortfolioParams {
   /// gone: the opponent goes on doing what it is seen doing, except that it answers an attack
   /// on its bases, as any bot does. false: it keeps its script whatever happens.
   bool opponent_defends = false;
+  /// Playouts: a squad moving towards its goal walks on through every region that holds no
+  /// enemy in one order (ScriptPortfolio::long_move) instead of deciding again at each border,
+  /// stopping at the first region with enemies or at the goal. Fewer decisions per playout;
+  /// an enemy that walks into a region the squad is crossing is not met on the way.
+  bool long_moves = false;
   void validate() const;
 };
 

@@ -91,6 +91,13 @@ class ScriptPortfolio {
   /// nearest it), computed directly.
   Action member_action(const GameState& s, int g, bool fight, RegionId goal) const noexcept;
 
+  /// Where a group moving to `first` (a neighbour, on its way to `goal`) stops if it walks on
+  /// while the way is clear: from `first`, on to the neighbour nearest the goal as member_action
+  /// picks, while the region reached holds no group of the other player and is not the goal;
+  /// at most kMaxLongMoveHops regions. `first` when it is the goal or holds enemies.
+  RegionId long_move(const GameState& s, int g, RegionId first, RegionId goal) const noexcept;
+  static constexpr int kMaxLongMoveHops = 8;
+
   /// Lanchester-square strength ratio of `ours` against `theirs` (> 1: ours should win); the
   /// groups are given by index. +inf when theirs cannot fight back, 0 when ours cannot hurt.
   double strength_ratio(const GameState& s, const std::int16_t* ours, int n_ours, const std::int16_t* theirs,

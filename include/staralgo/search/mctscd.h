@@ -76,6 +76,18 @@ struct MctscdParams {
   /// their children's values (pessimistic about the opponent's answer, not optimistic about
   /// our own noisy best).
   bool minimax_min_only = false;
+  /// Common random numbers: a playout from a node draws from a stream fixed by the node's depth
+  /// and how often it was visited before, so the k-th playouts of siblings share their random
+  /// numbers and their difference shows the move, less the dice (false: one stream per worker).
+  bool common_random = false;
+  /// Quiet extension: a playout whose value at the horizon is still within `quiet_epsilon` of
+  /// the root's (nothing was won or lost: the armies have not met) goes on for this many more
+  /// frames, as often as it stays quiet, up to `quiet_max_frames` past the root (0: off). A
+  /// decision whose consequences all lie past the horizon is then valued by them, not by a
+  /// flat value that leaves the choice to noise.
+  Frame quiet_extension_frames = 0;
+  Frame quiet_max_frames = 2880;
+  double quiet_epsilon = 0.002;
   /// Throws InvalidArgument naming the bad field.
   void validate() const;
 };
