@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "staralgo/core/error.h"
 
@@ -94,6 +95,21 @@ Frame ForwardModel::travel_frames(const Group& g, RegionId to) const noexcept {
   return std::max<Frame>(1, static_cast<Frame>(std::ceil(d / speed)));
 }
 
+bool ForwardModel::in_contact_among(const GameState& s, const std::uint8_t* idx, int n) const noexcept {
+  // in_contact() over the groups of one region, given by index.
+  const Frame now = s.frame();
+  for (int i = 0; i < n; ++i) {
+    const Group& a = s.group(idx[i]);
+    if (a.count == 0 || a.order == Order::kMove || a.order == Order::kRetreat || !exposed(a, now)) continue;
+    for (int j = 0; j < n; ++j) {
+      const Group& b = s.group(idx[j]);
+      if (b.player == a.player || b.count == 0 || !exposed(b, now)) continue;
+      if (can_hurt(a.player, a.type, b.type)) return true;
+    }
+  }
+  return false;
+}
+
 bool ForwardModel::in_contact(const GameState& s, RegionId r) const noexcept {
   const Frame now = s.frame();
   for (const Group& a : s.groups()) {
@@ -177,20 +193,28 @@ int ForwardModel::legal_actions(const GameState& s, int gi, Action* out) const n
 int ForwardModel::build_input(const GameState& s, RegionId r, CombatInput& in) const noexcept {
   in.n = {0, 0};
   in.table = &damage_;
-  const Frame now = s.frame();
-  for (int i = 0; i < s.size(); ++i) {
-    const Group& g = s.group(i);
-    if (g.region != r || g.count == 0 || !exposed(g, now)) continue;
-    const int side = index_of(g.player);
-    Combatant& c = in.add(side);
-    c.group = static_cast<std::int16_t>(i);
-    c.type = g.type;
-    c.shoots = g.order != Order::kMove && g.order != Order::kRetreat;
-    c.count = g.count;
-    c.hp = static_cast<float>(g.hp) / kHpOne;
-    c.volley = !(g.flags & Group::kFlagFired);
-  }
+  for (int i = 0; i < s.size(); ++i)
+    if (s.group(i).region == r) add_combatant(s, i, in);
   return in.n[0] + in.n[1];
+}
+
+int ForwardModel::build_input_among(const GameState& s, const std::uint8_t* idx, int n, CombatInput& in) const noexcept {
+  in.n = {0, 0};
+  in.table = &damage_;
+  for (int k = 0; k < n; ++k) add_combatant(s, idx[k], in);
+  return in.n[0] + in.n[1];
+}
+
+void ForwardModel::add_combatant(const GameState& s, int i, CombatInput& in) const noexcept {
+  const Group& g = s.group(i);
+  if (g.count == 0 || !exposed(g, s.frame())) return;
+  Combatant& c = in.add(index_of(g.player));
+  c.group = static_cast<std::int16_t>(i);
+  c.type = g.type;
+  c.shoots = g.order != Order::kMove && g.order != Order::kRetreat;
+  c.count = g.count;
+  c.hp = static_cast<float>(g.hp) / kHpOne;
+  c.volley = !(g.flags & Group::kFlagFired);
 }
 
 void ForwardModel::write_back(GameState& s, const CombatInput& in) const noexcept {
@@ -365,6 +389,10 @@ void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> ac
 void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
   RegionId regions[kMaxGroups];
   CombatInput in;  // built once per call (not zeroed), refilled per fight
+  // Each step lists the regions that hold groups, and their groups by index: a direct map from
+  // region to slot (reset after each step for the slots used), not a search per group.
+  std::uint8_t slot_of_region[kMaxRegions];
+  std::memset(slot_of_region, 0xFF, sizeof slot_of_region);
   for (int guard = 0; guard < 100000; ++guard) {
     // One pass: is the game over, is anyone ready, and when is the next event.
     const Frame now = s.frame();
@@ -389,21 +417,31 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
     // Fights in every region in contact progress by dt. Only regions holding groups of both
     // players can be in contact (a cheap filter before the pairwise test).
     int nr = 0;
-    std::uint8_t present[kMaxGroups], slot_of[kMaxGroups];  // slot_of[i]: group i's region in regions[]
+    // slot_of[i]: group i's slot; slot k: region regions[k], players present[k], groups
+    // members[first[k] .. first[k] + count[k]) in index order.
+    std::uint8_t present[kMaxGroups], slot_of[kMaxGroups], count[kMaxGroups], first[kMaxGroups], members[kMaxGroups];
     for (int i = 0; i < s.size(); ++i) {
       const Group& g = s.group(i);
-      const int k = static_cast<int>(std::find(regions, regions + nr, g.region) - regions);
-      if (k == nr) regions[nr] = g.region, present[nr++] = 0;
+      std::uint8_t& k = slot_of_region[g.region];
+      if (k == 0xFF) k = static_cast<std::uint8_t>(nr), regions[nr] = g.region, present[nr] = 0, count[nr++] = 0;
       present[k] |= static_cast<std::uint8_t>(1u << index_of(g.player));
-      slot_of[i] = static_cast<std::uint8_t>(k);
+      ++count[k];
+      slot_of[i] = k;
     }
+    for (int k = 0, at = 0; k < nr; at += count[k++]) first[k] = static_cast<std::uint8_t>(at);
+    {
+      std::uint8_t fill[kMaxGroups];
+      for (int k = 0; k < nr; ++k) fill[k] = first[k];
+      for (int i = 0; i < s.size(); ++i) members[fill[slot_of[i]]++] = static_cast<std::uint8_t>(i);
+    }
+    for (int k = 0; k < nr; ++k) slot_of_region[regions[k]] = 0xFF;
     bool deaths = false;
     std::uint8_t fought[kMaxGroups];  // fought[k]: region k fought this step
     for (int k = 0; k < nr && dt > 0; ++k) {
       fought[k] = 0;
-      if (present[k] != 3 || !in_contact(s, regions[k])) continue;
+      if (present[k] != 3 || !in_contact_among(s, members + first[k], count[k])) continue;
       fought[k] = 1;
-      build_input(s, regions[k], in);
+      build_input_among(s, members + first[k], count[k], in);
       combat_->prepare(in);
       served_delays(s, in);
       combat_->simulate(in, dt);

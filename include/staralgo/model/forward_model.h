@@ -143,6 +143,10 @@ class ForwardModel {
     return damage_.dpf(attacker_owner, attacker, target) > 0;
   }
   int build_input(const GameState& s, RegionId r, CombatInput& in) const noexcept;
+  /// build_input() and in_contact() over one region's groups given by index (ascending).
+  int build_input_among(const GameState& s, const std::uint8_t* idx, int n, CombatInput& in) const noexcept;
+  bool in_contact_among(const GameState& s, const std::uint8_t* idx, int n) const noexcept;
+  void add_combatant(const GameState& s, int g, CombatInput& in) const noexcept;
   void write_back(GameState& s, const CombatInput& in) const noexcept;
   /// After prepare(): delays shortened by the time each group has already fought.
   static void served_delays(const GameState& s, CombatInput& in) noexcept;
