@@ -14,6 +14,8 @@ void PortfolioParams::validate() const {
   if (!(keep >= 0 && keep <= 1)) throw InvalidArgument(fmt::format("PortfolioParams.keep = {}: must be in [0, 1]", keep));
   if (!(keep_opponent >= 0 && keep_opponent <= 1))
     throw InvalidArgument(fmt::format("PortfolioParams.keep_opponent = {}: must be in [0, 1]", keep_opponent));
+  if (!(stability_margin >= 0 && stability_margin <= 2))
+    throw InvalidArgument(fmt::format("PortfolioParams.stability_margin = {}: must be in [0, 2]", stability_margin));
   if (!(stability >= 0 && stability <= 10))
     throw InvalidArgument(fmt::format("PortfolioParams.stability = {}: must be in [0, 10]", stability));
 }

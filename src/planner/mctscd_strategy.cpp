@@ -138,6 +138,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   PortfolioMctscdStrategy(const StrategyContext& c, const search::MctscdParams& p, const model::PortfolioParams& portfolio, bool per_squad,
                           int line_visits)
       : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), stability_(portfolio.stability),
+        stability_margin_(portfolio.stability_margin),
         infer_(portfolio.infer_opponent), per_squad_(per_squad), min_line_visits_(static_cast<std::uint64_t>(line_visits)) {}
   void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
     model::GameState start = root;
@@ -226,12 +227,9 @@ class PortfolioMctscdStrategy final : public Strategy {
       if (r.children[k].move_hash == r.line[0].hash()) best = &r.children[k];
       if (r.children[k].move_hash == keep.hash()) current = &r.children[k];
     }
-    bool switch_ok = best != nullptr && current != nullptr && current->visits > 0 && best->visits > 1;
-    if (switch_ok) {
-      const double se = std::sqrt(best->stddev * best->stddev / static_cast<double>(best->visits) +
-                                  current->stddev * current->stddev / static_cast<double>(std::max<std::uint64_t>(current->visits, 2)));
-      switch_ok = best->mean - current->mean > stability_ * se;
-    }
+    const bool switch_ok = best != nullptr && current != nullptr && current->visits > 0 &&
+                           clearly_better(best->mean, best->stddev, best->visits, current->mean, current->stddev, current->visits,
+                                          stability_, stability_margin_);
     if (!switch_ok) {
       r.line[0] = keep;
       r.line_length = 1;
@@ -242,6 +240,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   model::SquadChoices choices_;  // the root's squads, one at a time (4 KB: a member, not a local)
   search::Mctscd<PortfolioGame> engine_;
   double stability_;
+  double stability_margin_;
   bool infer_;
   bool per_squad_;
   std::uint64_t min_line_visits_;
@@ -253,18 +252,20 @@ class PortfolioMctscdStrategy final : public Strategy {
 class PortfolioNaiveStrategy final : public Strategy {
  public:
   PortfolioNaiveStrategy(const StrategyContext& c, const search::NaiveMcParams& p, const model::PortfolioParams& portfolio)
-      : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), stability_(portfolio.stability), infer_(portfolio.infer_opponent) {}
+      : game_(c.game.model(), c.eval, portfolio),
+        engine_(game_, p),
+        stability_(portfolio.stability),
+        stability_margin_(portfolio.stability_margin),
+        infer_(portfolio.infer_opponent) {}
   void decide(const model::GameState& root, const SearchBudget& budget, Executor&, Decision& out) noexcept override {
     model::GameState start = root;
     if (infer_) game_.infer_scripts(start, Player::kMin);
     auto r = engine_.search(start, budget);
     const model::ScriptMove* line = r.line;
     int length = r.line_length;
-    if (stability_ > 0 && r.incumbent_length > 0 && !std::equal(r.line, r.line + r.line_length, r.incumbent, r.incumbent + r.incumbent_length)) {
-      const double se = std::sqrt(r.stddev * r.stddev / static_cast<double>(std::max<std::uint64_t>(r.visits, 2)) +
-                                  r.incumbent_stddev * r.incumbent_stddev / static_cast<double>(std::max<std::uint64_t>(r.incumbent_visits, 2)));
-      if (!(r.visits > 1 && r.value - r.incumbent_mean > stability_ * se)) line = r.incumbent, length = r.incumbent_length;
-    }
+    if (stability_ > 0 && r.incumbent_length > 0 && !std::equal(r.line, r.line + r.line_length, r.incumbent, r.incumbent + r.incumbent_length) &&
+        !clearly_better(r.value, r.stddev, r.visits, r.incumbent_mean, r.incumbent_stddev, r.incumbent_visits, stability_, stability_margin_))
+      line = r.incumbent, length = r.incumbent_length;
     replay_line(game_, root, choices_, line, length, out);
     out.value = r.value;
     explain_options(game_, r.root_moves, r.has_move, length > 0 ? &line[0] : nullptr,
@@ -281,6 +282,7 @@ class PortfolioNaiveStrategy final : public Strategy {
   model::SquadChoices choices_;
   search::NaiveMc<PortfolioGame> engine_;
   double stability_;
+  double stability_margin_;
   bool infer_;
 };
 

@@ -40,6 +40,8 @@ void add_portfolio_keys(ParamSchema<S>& schema, ActionsField actions, PortfolioF
                 [portfolio](S& s) -> auto& { return portfolio(s).keep_opponent; });
   schema.number("stability", 0, 10, "a squad switches script only when the new one is better by this many standard errors",
                 [portfolio](S& s) -> auto& { return portfolio(s).stability; });
+  schema.number("stability_margin", 0, 2, "a squad switches script only when the new one is better by at least this much too",
+                [portfolio](S& s) -> auto& { return portfolio(s).stability_margin; });
   schema.flag("infer", "the opponent's scripts at the root are inferred from its observed orders",
               [portfolio](S& s) -> auto& { return portfolio(s).infer_opponent; });
   schema.flag("defends", "playouts: an opponent squad defends its bases when we attack them, else keeps its script",

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include "staralgo/core/clock.h"
@@ -10,6 +12,19 @@
 #include "strategy.h"
 
 namespace staralgo::planner {
+
+/// Plan stability's test: a challenger (mean, standard deviation and visits of its values)
+/// replaces the incumbent only when its mean is higher by `z` standard errors of the difference
+/// and by at least `margin`. The margin matters where every playout gives nearly the same value
+/// (the armies far apart): the standard error is then near zero and any difference, however
+/// small, would pass. False when the challenger has fewer than two visits.
+inline bool clearly_better(double mean, double sd, std::uint64_t visits, double incumbent_mean, double incumbent_sd,
+                           std::uint64_t incumbent_visits, double z, double margin) noexcept {
+  if (visits < 2) return false;
+  const double se = std::sqrt(sd * sd / static_cast<double>(visits) +
+                              incumbent_sd * incumbent_sd / static_cast<double>(std::max<std::uint64_t>(incumbent_visits, 2)));
+  return mean - incumbent_mean > std::max(z * se, margin);
+}
 
 /// Both engines' results over orders carry the same fields; the decision takes them over.
 template <class Result>

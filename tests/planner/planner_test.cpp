@@ -14,6 +14,7 @@
 #include "model/test_graphs.h"
 #include "staralgo/core/error.h"
 #include "planner/planner_test_util.h"
+#include "planner/squad_decisions.h"
 #include "staralgo/planner/planner.h"
 
 namespace staralgo::planner {
@@ -447,6 +448,31 @@ TEST(Planner, DestructorStopsARunningSearch) {
   p->begin(skirmish());
   ASSERT_TRUE(wait_for_plan(*p).has_value());  // the worker is searching
   p.reset();  // must stop and join it mid-search (TSan and ASan watch the rest)
+}
+
+// Plan stability's test. Far apart, every playout gives nearly the same value: the standard
+// error is then near zero, and without a margin a noise-sized difference passes.
+TEST(PlanStability, AChallengerMustBeBetterByZStandardErrorsAndByTheMargin) {
+  // Spread values: the z-test decides (a difference of 0.1 with standard errors of ~0.06).
+  EXPECT_TRUE(clearly_better(0.3, 0.5, 200, 0.2, 0.5, 200, 1.0, 0.0));
+  EXPECT_FALSE(clearly_better(0.3, 0.5, 200, 0.2, 0.5, 200, 2.5, 0.0));
+  // Almost no spread: 0.0002 passes two standard errors; a margin of 0.01 does not let it.
+  EXPECT_TRUE(clearly_better(-0.0010, 1e-5, 300, -0.0012, 1e-5, 300, 2.0, 0.0));
+  EXPECT_FALSE(clearly_better(-0.0010, 1e-5, 300, -0.0012, 1e-5, 300, 2.0, 0.01));
+  EXPECT_TRUE(clearly_better(0.05, 1e-5, 300, 0.0, 1e-5, 300, 2.0, 0.01));
+  // Equal means never switch; one visit is no evidence.
+  EXPECT_FALSE(clearly_better(0.1, 0.0, 300, 0.1, 0.0, 300, 2.0, 0.0));
+  EXPECT_FALSE(clearly_better(0.9, 0.0, 1, 0.0, 0.0, 300, 0.0, 0.0));
+}
+
+TEST(PlanStability, TheMarginIsAKeyOfBothScriptSearches) {
+  for (const char* spec : {"mctscd:stability_margin=0.02", "mctscd:root=naive,stability_margin=0.02"}) {
+    auto cfg = test_util::make_config([&](PlannerConfig& c) { c.algorithm = spec; });
+    Planner p(test::grid_graph(), cfg);
+    EXPECT_EQ(p.plan(skirmish(), SearchBudget::capped(100)).orders.size(), 3u) << spec;
+  }
+  auto bad = test_util::make_config([&](PlannerConfig& c) { c.algorithm = "mctscd:stability_margin=3"; });
+  EXPECT_THROW(Planner(test::grid_graph(), bad), InvalidArgument);
 }
 
 }  // namespace

@@ -65,6 +65,10 @@ struct PortfolioParams {
   /// option whose mean beats it by this many standard errors of the difference (0: always the
   /// search's choice).
   double stability = 2.0;
+  /// ... and by at least this much (values are in [-1, 1]): where every playout gives nearly
+  /// the same value (the armies far apart) the standard error is near zero, and without a
+  /// floor a difference of noise passes the test.
+  double stability_margin = 0.0;
   /// The opponent's scripts at the root come from its observed orders (infer_scripts); false:
   /// drawn uniformly in the playouts.
   bool infer_opponent = true;
