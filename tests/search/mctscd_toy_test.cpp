@@ -1,9 +1,7 @@
 // MCTSCD on the toy durative game: convergence to the proven best move, determinism, budgets.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <thread>
 
 #include "search/mctscd_impl.h"
@@ -285,66 +283,35 @@ TEST(MctscdToy, CommonRandomNumbersLetSiblingsShareTheirDice) {
 
 // One pick at frame 0 whose consequence shows only at frame 1,000: +0.5 for pick 2, -0.5 for
 // pick 1, and 0 (nothing has happened) before.
-struct LateState {
-  int pick = 0;
-  Frame frame = 0;
-};
-struct LateMoves {
-  int n = 2;
-};
-struct LateMove {
-  std::uint8_t pick = 1;
-};
-class LateGame {
- public:
-  using State = LateState;
-  using Moves = LateMoves;
-  using Move = LateMove;
-  Player to_move(const State& s) const noexcept { return s.pick == 0 ? Player::kMax : Player::kNone; }
-  bool terminal(const State& s) const noexcept { return s.frame >= 1000; }
-  Frame frame(const State& s) const noexcept { return s.frame; }
-  void advance(State& s, Frame limit) const noexcept { s.frame = std::min<Frame>(1000, std::max(limit, s.frame)); }
-  void moves(const State&, Player, Moves& out) const noexcept { out.n = 2; }
-  std::uint64_t move_count(const Moves& m) const noexcept { return static_cast<std::uint64_t>(m.n); }
-  void decode(const Moves&, std::uint64_t i, Move& out) const noexcept { out.pick = static_cast<std::uint8_t>(i + 1); }
-  void sample_uniform(const Moves& m, Rng& rng, Move& out) const noexcept {
-    out.pick = static_cast<std::uint8_t>(1 + rng.below(static_cast<std::uint64_t>(m.n)));
-  }
-  void sample_policy(const State&, const Moves& m, Rng& rng, Move& out) const noexcept { sample_uniform(m, rng, out); }
-  void most_probable(const State&, const Moves&, Move& out) const noexcept { out.pick = 1; }
-  void apply(State& s, const Moves&, const Move& m) const noexcept { s.pick = m.pick; }
-  double value(const State& s) const noexcept { return s.frame < 1000 || s.pick == 0 ? 0.0 : s.pick == 2 ? 0.5 : -0.5; }
-  std::uint64_t move_hash(const Move& m) const noexcept { return 0x51u + m.pick; }
-  std::size_t state_bytes(const State&) const noexcept { return sizeof(State); }
-  void store_state(const State& s, void* out) const noexcept { std::memcpy(out, &s, sizeof s); }
-  void load_state(const void* in, State& s) const noexcept { std::memcpy(&s, in, sizeof s); }
-  std::size_t move_bytes(const Move&) const noexcept { return sizeof(Move); }
-  void store_move(const Move& m, void* out) const noexcept { std::memcpy(out, &m, sizeof m); }
-  void load_move(const void* in, Move& m) const noexcept { std::memcpy(&m, in, sizeof m); }
-  std::uint64_t state_key(const State& s) const noexcept { return state_hash(s); }
-  std::uint64_t state_hash(const State& s) const noexcept { return static_cast<std::uint64_t>(s.pick) * 7919 + static_cast<std::uint64_t>(s.frame); }
-};
-static_assert(DurativeGame<LateGame>);
+test::TwoPickRules late_rules() {
+  test::TwoPickRules r;
+  r.options[0] = 2;
+  r.options[1] = 1;
+  r.value[0][0] = -0.5;
+  r.value[1][0] = 0.5;
+  r.end_frame = 1000;
+  return r;
+}
 
 TEST(MctscdToy, AQuietExtensionValuesAChoiceByConsequencesPastTheHorizon) {
-  const LateGame g;
+  const test::TwoPickGame g(late_rules());
   InlineExecutor ex;
   MctscdParams p = toy_params();
   p.pw_c = 100;
   p.horizon_frames = 400;
   p.discount_per_10_frames = 1.0;
   p.final_choice = FinalChoice::kBestMean;
-  const auto flat = Mctscd<LateGame>(g, p).search(LateState{}, SearchBudget::capped(20), ex);
+  const auto flat = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(20), ex);
   ASSERT_EQ(flat.n_children, 2);
   // The horizon falls before anything happens: both choices are worth nothing.
   EXPECT_EQ(flat.children[0].mean, 0.0);
   EXPECT_EQ(flat.children[1].mean, 0.0);
   p.quiet_extension_frames = 400;
   p.quiet_max_frames = 800;  // not far enough
-  const auto short_ext = Mctscd<LateGame>(g, p).search(LateState{}, SearchBudget::capped(20), ex);
+  const auto short_ext = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(20), ex);
   EXPECT_EQ(short_ext.children[0].mean, 0.0);
   p.quiet_max_frames = 1200;
-  const auto ext = Mctscd<LateGame>(g, p).search(LateState{}, SearchBudget::capped(20), ex);
+  const auto ext = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(20), ex);
   ASSERT_EQ(ext.n_children, 2);
   EXPECT_EQ(ext.move.pick, 2);
   EXPECT_NEAR(ext.value, 0.5, 1e-9);

@@ -3,9 +3,11 @@
 //
 // The first pick is kMax's, among `options[0]`; the second is `second`'s (kMax again: two squads
 // of one side deciding together; kMin: the opponent's answer), among `options[1]`. The value
-// (kMax's view) of picks (a, b), 1-based, is value[a - 1][b - 1]. The most probable pick is 1.
+// (kMax's view) of picks (a, b), 1-based, is value[a - 1][b - 1], shown at `end_frame` (1 unless
+// set). The most probable pick is 1.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -31,6 +33,9 @@ struct TwoPickRules {
   int options[2] = {1, 1};
   Player second = Player::kMax;
   double value[kMaxOptions][kMaxOptions] = {};
+  /// The frame the game ends and its value shows (0 before): time passes up to it after the
+  /// picks, as far as each advance() is allowed.
+  Frame end_frame = 1;
 };
 
 class TwoPickGame {
@@ -44,10 +49,10 @@ class TwoPickGame {
   Player to_move(const State& s) const noexcept {
     return s.picked == 0 ? Player::kMax : s.picked == 1 ? rules_.second : Player::kNone;
   }
-  bool terminal(const State& s) const noexcept { return s.picked >= 2 && s.frame > 0; }
+  bool terminal(const State& s) const noexcept { return s.picked >= 2 && s.frame >= rules_.end_frame; }
   Frame frame(const State& s) const noexcept { return s.frame; }
-  void advance(State& s, Frame) const noexcept {
-    if (s.picked >= 2) s.frame = 1;
+  void advance(State& s, Frame limit) const noexcept {
+    if (s.picked >= 2) s.frame = std::min(rules_.end_frame, std::max(limit, s.frame + 1));
   }
   void moves(const State& s, Player, Moves& out) const noexcept { out.n = rules_.options[s.picked < 2 ? s.picked : 1]; }
   std::uint64_t move_count(const Moves& m) const noexcept { return static_cast<std::uint64_t>(m.n); }
@@ -58,7 +63,9 @@ class TwoPickGame {
   void sample_policy(const State&, const Moves& m, Rng& rng, Move& out) const noexcept { sample_uniform(m, rng, out); }
   void most_probable(const State&, const Moves&, Move& out) const noexcept { out.pick = 1; }
   void apply(State& s, const Moves&, const Move& m) const noexcept { s.pick[s.picked++] = m.pick; }
-  double value(const State& s) const noexcept { return s.picked < 2 ? 0.0 : rules_.value[s.pick[0] - 1][s.pick[1] - 1]; }
+  double value(const State& s) const noexcept {
+    return s.picked < 2 || s.frame < rules_.end_frame ? 0.0 : rules_.value[s.pick[0] - 1][s.pick[1] - 1];
+  }
   std::uint64_t move_hash(const Move& m) const noexcept { return 0x9E37u + m.pick; }
   std::size_t state_bytes(const State&) const noexcept { return sizeof(State); }
   void store_state(const State& s, void* out) const noexcept { std::memcpy(out, &s, sizeof s); }
