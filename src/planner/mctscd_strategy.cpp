@@ -45,6 +45,7 @@ struct Settings {
   /// Over scripts: a later squad takes the line's move only when its node has this many
   /// visits (else it keeps its script).
   int line_visits = 8;
+  bool line_stability = false;
 };
 
 const ParamSchema<Settings>& schema() {
@@ -106,6 +107,8 @@ const ParamSchema<Settings>& schema() {
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     t.number("line_visits", 1, 1000000, "scripts: visits a later squad's node needs for the squad to take the line's move (else it keeps its script)",
              [](Settings& x) -> auto& { return x.line_visits; });
+    t.flag("line_stability", "scripts: a later squad of the line, too, leaves its script only for a clearly better option",
+           [](Settings& x) -> auto& { return x.line_stability; });
     t.flag("per_squad", "scripts: one search per squad with its share of the budget", [](Settings& x) -> auto& { return x.per_squad; });
     t.choice<bool>("root", "scripts: the root's joint decision by a tree over the squads in turn, or NaiveMC's combinatorial bandit (one thread)",
                    {{"tree", false}, {"naive", true}}, [](Settings& x) -> auto& { return x.naive_root; });
@@ -136,10 +139,11 @@ class MctscdStrategy final : public Strategy {
 class PortfolioMctscdStrategy final : public Strategy {
  public:
   PortfolioMctscdStrategy(const StrategyContext& c, const search::MctscdParams& p, const model::PortfolioParams& portfolio, bool per_squad,
-                          int line_visits)
+                          int line_visits, bool line_stability)
       : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), stability_(portfolio.stability),
         stability_margin_(portfolio.stability_margin),
-        infer_(portfolio.infer_opponent), per_squad_(per_squad), min_line_visits_(static_cast<std::uint64_t>(line_visits)) {}
+        infer_(portfolio.infer_opponent), per_squad_(per_squad), min_line_visits_(static_cast<std::uint64_t>(line_visits)),
+        line_stability_(line_stability) {}
   void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
     model::GameState start = root;
     if (infer_) game_.infer_scripts(start, Player::kMin);
@@ -207,13 +211,20 @@ class PortfolioMctscdStrategy final : public Strategy {
   // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
   // the planner; hold when it has none) unless the search's choice beats it by `stability`
   // standard errors of the difference of their means. Later squads take the line's move only
-  // when its node has at least min_line_visits_ visits (else they keep their script).
+  // when its node has at least min_line_visits_ visits and, with line_stability, when it beats
+  // their own script's sibling in the same way (else they, and the squads after, keep their
+  // scripts).
   void keep_previous(const model::GameState& root, search::MctscdResult<PortfolioGame>& r) noexcept {
-    for (int i = 1; i < r.line_length; ++i)
-      if (r.line_visits[i] < min_line_visits_) {
+    for (int i = 1; i < r.line_length; ++i) {
+      const auto& mine = r.line_move_stat[i];
+      const auto& dflt = r.line_default_stat[i];
+      const bool unclear = line_stability_ && stability_ > 0 && dflt.visits > 0 && !dflt.same &&
+                           !clearly_better(mine.mean, mine.stddev, mine.visits, dflt.mean, dflt.stddev, dflt.visits, stability_, stability_margin_);
+      if (r.line_visits[i] < min_line_visits_ || unclear) {
         r.line_length = i;
         break;
       }
+    }
     if (r.line_length == 0 || stability_ <= 0) return;
     const model::SquadChoices& ch = r.root_moves;
     if (ch.squad.n == 0) return;
@@ -244,6 +255,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   bool infer_;
   bool per_squad_;
   std::uint64_t min_line_visits_;
+  bool line_stability_;
 };
 
 // The root's joint decision by NaiveMC: every squad at the root frame at once. Plan stability
@@ -304,7 +316,7 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
     np.seed = p.seed;
     return std::make_unique<PortfolioNaiveStrategy>(c, np, st.portfolio);
   }
-  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad, st.line_visits);
+  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad, st.line_visits, st.line_stability);
   return std::make_unique<MctscdStrategy>(c.game, p);
 }
 

@@ -368,7 +368,7 @@ struct Mctscd<G>::Impl {
       Node& n = node(ws.path[i]);
       if (done) {
         n.value_sum.fetch_add(value, std::memory_order_relaxed);
-        if (i == 1) data(ws.path[i]).value_sq_sum.fetch_add(value * value, std::memory_order_relaxed);  // root children
+        if (i >= 1) data(ws.path[i]).value_sq_sum.fetch_add(value * value, std::memory_order_relaxed);  // spread of a choice
         n.visits.fetch_add(1, std::memory_order_relaxed);
       }
       if (vl) n.vloss.fetch_sub(vl, std::memory_order_relaxed);
@@ -590,6 +590,20 @@ struct Mctscd<G>::Impl {
     return entries[best].handle;
   }
 
+  // A child's statistics for the line, in kMax's view (`mover` decides at its parent).
+  typename MctscdResult<G>::LineStat line_stat(std::uint32_t c, Player mover) noexcept {
+    typename MctscdResult<G>::LineStat st;
+    const Node& cn = node(c);
+    const double n = cn.visits.load(std::memory_order_relaxed);
+    st.visits = static_cast<std::uint64_t>(n);
+    if (n <= 0) return st;
+    const double m = cn.value_sum.load(std::memory_order_relaxed) / n;
+    st.mean = mover == Player::kMin ? -mean_for(cn, mover) : mean_for(cn, mover);
+    const double sq = data(c).value_sq_sum.load(std::memory_order_relaxed);
+    st.stddev = n > 1 ? std::sqrt(std::max(0.0, (sq - n * m * m) / (n - 1))) : 1.0;
+    return st;
+  }
+
   // Step 4b: the chosen move, then the most visited children while the root's mover decides
   // again at the root frame.
   void principal_line(std::uint32_t chosen, Player root_player, State& tmp, MctscdResult<G>& result) noexcept {
@@ -608,6 +622,18 @@ struct Mctscd<G>::Impl {
         if (v > next_visits) next = c, next_visits = v;
       }
       if (next == kNullNode) break;
+      // The default move at h (what the mover would do unsearched) beside the line's.
+      typename MctscdResult<G>::LineStat& ls = result.line_move_stat[result.line_length];
+      typename MctscdResult<G>::LineStat& ds = result.line_default_stat[result.line_length];
+      ls = line_stat(next, hn.player);
+      ds = {};
+      Worker& w0 = *workers[0];  // idle once the search is over: its buffers are free
+      game.moves(tmp, hn.player, w0.moves);
+      game.most_probable(tmp, w0.moves, w0.move);
+      if (const std::uint32_t d = find_child(h, game.move_hash(w0.move)); d != kNullNode) {
+        ds = line_stat(d, hn.player);
+        ds.same = d == next;
+      }
       result.line_visits[result.line_length] = next_visits;
       game.load_move(data(next).move(), result.line[result.line_length++]);
       h = next;

@@ -553,7 +553,8 @@ TEST(PlannerProduction, SnapshotProductionIsValidatedAndUsed) {
 // The selectable variants of MCTSCD over scripts plan as the default does.
 INSTANTIATE_TEST_SUITE_P(PlannerVariants, EveryAlgorithm,
                          ::testing::Values("mctscd:root=naive", "mctscd:root=naive,stability=0", "mctscd:defends=1", "mctscd:settle=1", "mctscd:minimax=0", "mctscd:minimax_at=both,line_visits=3", "mctscd:crn=1",
-                                           "mctscd:long_moves=1", "mctscd:quiet=480,quiet_max=1440", "negamax:long_moves=1"),
+                                           "mctscd:long_moves=1", "mctscd:quiet=480,quiet_max=1440", "negamax:long_moves=1",
+                                           "mctscd:line_stability=1,stability_margin=0.01"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)

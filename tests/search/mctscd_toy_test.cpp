@@ -318,6 +318,32 @@ TEST(MctscdToy, AQuietExtensionValuesAChoiceByConsequencesPastTheHorizon) {
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(std::abs(ext.children[k].mean), 0.5, 1e-9);
 }
 
+TEST(MctscdToy, TheLineReportsEachMoveBesideTheDefaultSibling) {
+  // Two picks of kMax at the root frame (two squads): the second's default (most_probable,
+  // pick 1) is worth 0.2, its pick 2 0.25, pick 3 -0.5, whatever the first pick.
+  test::TwoPickRules r;
+  r.options[0] = 2;
+  r.options[1] = 3;
+  r.second = Player::kMax;
+  for (int a = 0; a < 2; ++a) r.value[a][0] = 0.2, r.value[a][1] = 0.25, r.value[a][2] = -0.5;
+  const test::TwoPickGame g(r);
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;
+  const auto res = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(400), ex);
+  ASSERT_EQ(res.line_length, 2);
+  EXPECT_EQ(res.line[1].pick, 2);
+  const auto& mine = res.line_move_stat[1];
+  const auto& dflt = res.line_default_stat[1];
+  EXPECT_FALSE(dflt.same);
+  EXPECT_GT(dflt.visits, 0u);
+  EXPECT_EQ(mine.visits, res.line_visits[1]);
+  EXPECT_NEAR(mine.mean, 0.25, 1e-9);
+  EXPECT_NEAR(dflt.mean, 0.2, 1e-9);
+  EXPECT_NEAR(mine.stddev, 0.0, 1e-6);  // every playout below it gives 0.25
+  EXPECT_NEAR(dflt.stddev, 0.0, 1e-6);
+}
+
 TEST(MctscdToy, ParamsValidateNamesTheField) {
   MctscdParams p;
   p.epsilon = 2;

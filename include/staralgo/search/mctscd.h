@@ -103,6 +103,17 @@ struct MctscdResult {
   typename G::Move line[kMaxLine]{};
   std::uint64_t line_visits[kMaxLine]{};  ///< visits of each line move's node
   int line_length = 0;
+  /// Beside each line move i >= 1, the statistics of the line move and of its sibling the
+  /// game's most_probable() names at that node (the squad's own script, for a game of scripts),
+  /// so a caller can keep that default unless the line's move is clearly better.
+  struct LineStat {
+    std::uint64_t visits = 0;  ///< 0: not a child (the default was never expanded)
+    double mean = 0;           ///< kMax's view, blended as the children's means are
+    double stddev = 1;
+    bool same = false;         ///< the default is the line's move itself
+  };
+  LineStat line_move_stat[kMaxLine]{};
+  LineStat line_default_stat[kMaxLine]{};
   /// The root's children merged over the trees (first kMaxChildren), for callers that weigh
   /// the choice themselves (e.g. keep the previous plan unless another is clearly better).
   static constexpr int kMaxChildren = 32;
