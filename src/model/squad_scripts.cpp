@@ -293,19 +293,24 @@ Action ScriptPortfolio::member_action(const GameState& s, int gi, bool fight, Re
   }
   const Action idle{Order::kIdle, g.region};
   if (goal == kNoRegion || goal == g.region || fm.damage().speed(g.player, g.type) <= 0) return idle;
-  const auto nb = g.is_flyer() ? fm.graph().air_neighbours(g.region) : fm.graph().neighbours(g.region);
-  const std::size_t moves = std::min<std::size_t>(nb.size(), kMaxActionsPerGroup - 1);  // legal_actions' cap
-  RegionId best = kNoRegion;
-  float best_d = distance(g.is_flyer(), g.region, goal);
-  for (std::size_t i = 0; i < moves; ++i) {
-    const float d = distance(g.is_flyer(), nb[i], goal);
-    if (d < best_d) best_d = d, best = nb[i];
-  }
+  const RegionId best = step_towards(g.is_flyer(), g.region, goal);
   return best == kNoRegion ? idle : Action{Order::kMove, best};
 }
 
+RegionId ScriptPortfolio::step_towards(bool flyer, RegionId from, RegionId goal) const noexcept {
+  const RegionGraph& graph = model_->graph();
+  const auto nb = flyer ? graph.air_neighbours(from) : graph.neighbours(from);
+  const std::size_t moves = std::min<std::size_t>(nb.size(), kMaxActionsPerGroup - 1);  // legal_actions' cap
+  RegionId best = kNoRegion;
+  float best_d = distance(flyer, from, goal);
+  for (std::size_t i = 0; i < moves; ++i) {
+    const float d = distance(flyer, nb[i], goal);
+    if (d < best_d) best_d = d, best = nb[i];
+  }
+  return best;
+}
+
 RegionId ScriptPortfolio::long_move(const GameState& s, int gi, RegionId first, RegionId goal) const noexcept {
-  const ForwardModel& fm = *model_;
   const Group& g = s.group(gi);
   auto enemies_in = [&](RegionId r) {
     for (const Group& e : s.groups())
@@ -314,16 +319,9 @@ RegionId ScriptPortfolio::long_move(const GameState& s, int gi, RegionId first, 
   };
   RegionId at = first;
   for (int hop = 0; hop < kMaxLongMoveHops && at != goal && !enemies_in(at); ++hop) {
-    const auto nb = g.is_flyer() ? fm.graph().air_neighbours(at) : fm.graph().neighbours(at);
-    const std::size_t moves = std::min<std::size_t>(nb.size(), kMaxActionsPerGroup - 1);
-    RegionId best = kNoRegion;
-    float best_d = distance(g.is_flyer(), at, goal);
-    for (std::size_t i = 0; i < moves; ++i) {
-      const float d = distance(g.is_flyer(), nb[i], goal);
-      if (d < best_d) best_d = d, best = nb[i];
-    }
-    if (best == kNoRegion || fm.travel_frames(g, best) >= kFrameNever) break;
-    at = best;
+    const RegionId next = step_towards(g.is_flyer(), at, goal);
+    if (next == kNoRegion || model_->travel_frames(g, next) >= kFrameNever) break;
+    at = next;
   }
   return at;
 }

@@ -565,11 +565,9 @@ struct Mctscd<G>::Impl {
       const double mean = e.sum / nk;
       return params.minimax_weight > 0 ? (1 - params.minimax_weight) * mean + params.minimax_weight * e.minimax_sum / nk : mean;
     };
-    for (int k = 0; k < ne && result.n_children < MctscdResult<G>::kMaxChildren; ++k) {
-      const double nk = static_cast<double>(entries[k].visits), mean = nk > 0 ? entries[k].sum / nk : 0.0;
-      const double var = nk > 1 ? std::max(0.0, (entries[k].sq_sum - nk * mean * mean) / (nk - 1)) : 1.0;
-      result.children[result.n_children++] = {entries[k].hash, entries[k].visits, value_of(entries[k]), std::sqrt(var)};
-    }
+    for (int k = 0; k < ne && result.n_children < MctscdResult<G>::kMaxChildren; ++k)
+      result.children[result.n_children++] = {entries[k].hash, entries[k].visits, value_of(entries[k]),
+                                              spread(entries[k].sum, entries[k].sq_sum, static_cast<double>(entries[k].visits))};
     int best = -1;
     for (int k = 0; k < ne; ++k) {
       if (entries[k].visits == 0) continue;
@@ -590,6 +588,13 @@ struct Mctscd<G>::Impl {
     return entries[best].handle;
   }
 
+  // Standard deviation of n values from their sum and sum of squares (1 with fewer than two).
+  static double spread(double sum, double sq_sum, double n) noexcept {
+    if (n <= 1) return 1.0;
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, (sq_sum - n * mean * mean) / (n - 1)));
+  }
+
   // A child's statistics for the line, in kMax's view (`mover` decides at its parent).
   typename MctscdResult<G>::LineStat line_stat(std::uint32_t c, Player mover) noexcept {
     typename MctscdResult<G>::LineStat st;
@@ -597,10 +602,8 @@ struct Mctscd<G>::Impl {
     const double n = cn.visits.load(std::memory_order_relaxed);
     st.visits = static_cast<std::uint64_t>(n);
     if (n <= 0) return st;
-    const double m = cn.value_sum.load(std::memory_order_relaxed) / n;
     st.mean = mover == Player::kMin ? -mean_for(cn, mover) : mean_for(cn, mover);
-    const double sq = data(c).value_sq_sum.load(std::memory_order_relaxed);
-    st.stddev = n > 1 ? std::sqrt(std::max(0.0, (sq - n * m * m) / (n - 1))) : 1.0;
+    st.stddev = spread(cn.value_sum.load(std::memory_order_relaxed), data(c).value_sq_sum.load(std::memory_order_relaxed), n);
     return st;
   }
 

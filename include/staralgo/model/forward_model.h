@@ -143,7 +143,8 @@ class ForwardModel {
     return damage_.dpf(attacker_owner, attacker, target) > 0;
   }
   int build_input(const GameState& s, RegionId r, CombatInput& in) const noexcept;
-  /// build_input() and in_contact() over one region's groups given by index (ascending).
+  /// build_input() and in_contact() over one region's groups given by index (ascending);
+  /// in_contact_among is the contact rule itself (in_contact lists the region's groups first).
   int build_input_among(const GameState& s, const std::uint8_t* idx, int n, CombatInput& in) const noexcept;
   bool in_contact_among(const GameState& s, const std::uint8_t* idx, int n) const noexcept;
   void add_combatant(const GameState& s, int g, CombatInput& in) const noexcept;
