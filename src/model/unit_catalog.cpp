@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -94,6 +95,13 @@ Weapon read_weapon(const detail::CsvTable& t, std::size_t row, const std::string
   return w;
 }
 
+
+// Brood War's minimum of half a point per hit below; a bound far above any real weapon above,
+// so that damage summed over a fight cannot overflow either.
+int clamp_hit_256(std::int64_t dmg_256) noexcept {
+  constexpr std::int64_t kMaxHit256 = std::int64_t{1} << 30;
+  return static_cast<int>(std::clamp<std::int64_t>(dmg_256, 128, kMaxHit256));
+}
 
 }  // namespace
 
@@ -239,16 +247,18 @@ int UnitCatalog::hp_damage_per_hit_256(const Weapon& w, int weapon_level, const 
       {256, 128, 64, 256},   // Concussive
       {256, 256, 256, 256},  // Ignore_Armor
       {0, 0, 0, 0}};         // Independent
-  int dmg = (w.damage + w.bonus_per_upgrade * weapon_level) * 256;
-  if (w.damage_type != DamageType::kIgnoreArmor) dmg -= (target.armor + armor_level) * 256;
+  // In 64 bits: table statistics reach 1e6 (csv_table.h), and 1e6 * 256 * 256 overflows an int.
+  std::int64_t dmg = (std::int64_t{w.damage} + std::int64_t{w.bonus_per_upgrade} * weapon_level) * 256;
+  if (w.damage_type != DamageType::kIgnoreArmor) dmg -= (std::int64_t{target.armor} + armor_level) * 256;
   if (dmg < 0) dmg = 0;
   dmg = dmg * kRatio[static_cast<int>(w.damage_type)][static_cast<int>(target.size)] / 256;
-  return dmg < 128 ? 128 : dmg;  // Brood War's minimum of half a point per hit
+  return clamp_hit_256(dmg);
 }
 
 int UnitCatalog::shield_damage_per_hit_256(const Weapon& w, int weapon_level, int shield_level) noexcept {
-  int dmg = (w.damage + w.bonus_per_upgrade * weapon_level - shield_level) * 256;
-  return dmg < 128 ? 128 : dmg;
+  const std::int64_t dmg =
+      (std::int64_t{w.damage} + std::int64_t{w.bonus_per_upgrade} * weapon_level - shield_level) * 256;
+  return clamp_hit_256(dmg);
 }
 
 const char* to_string(Race r) noexcept {

@@ -28,6 +28,24 @@ TEST(Damage, PerHitFollowsBroodWarRules) {
   EXPECT_EQ(UnitCatalog::shield_damage_per_hit_256(dragoon.ground, 0, 2), 18 * 256);
 }
 
+// A table may hold statistics up to 1e6 (the CSV bound): the fixed-point arithmetic must not
+// overflow on them (UBSan found it did, through the unit-table fuzzer), and keeps its order.
+TEST(Damage, PerHitStaysDefinedAtTheTablesBounds) {
+  Weapon huge = cat().by_name("Protoss_Dragoon").ground;
+  huge.damage = 1000000;
+  huge.bonus_per_upgrade = 1000000;
+  huge.damage_type = DamageType::kNormal;
+  const UnitType& zergling = cat().by_name("Zerg_Zergling");
+  const int base = UnitCatalog::hp_damage_per_hit_256(huge, 0, zergling, 0);
+  const int upgraded = UnitCatalog::hp_damage_per_hit_256(huge, 3, zergling, 0);
+  EXPECT_EQ(base, 1000000 * 256);
+  EXPECT_GE(upgraded, base);
+  EXPECT_GT(UnitCatalog::shield_damage_per_hit_256(huge, 3, 0), 0);
+  huge.bonus_per_upgrade = -1000000;
+  EXPECT_EQ(UnitCatalog::hp_damage_per_hit_256(huge, 3, zergling, 0), 128);
+  EXPECT_EQ(UnitCatalog::shield_damage_per_hit_256(huge, 3, 0), 128);
+}
+
 TEST(Damage, EffectiveRateCountsWholeHits) {
   const DamageTable t(cat(), {});
   // Marine vs Zergling: 6 hits of 6 to kill 35 HP, 15 frames each -> 35 / 90.
