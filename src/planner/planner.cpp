@@ -36,6 +36,7 @@ void PlannerConfig::validate() const {
   if (!(async_slice_ms > 0 && async_slice_ms <= 10000))
     throw InvalidArgument(fmt::format("PlannerConfig.async_slice_ms = {}: must be in (0, 10000]", async_slice_ms));
   r.model.validate();
+  r.evaluation.validate();
 }
 
 namespace {
@@ -56,7 +57,7 @@ struct Planner::Impl {
   const model::UnitCatalog& catalog;
   RegionLocator locate;
   std::unique_ptr<Executor> executor;
-  model::DestroyScoreEvaluation eval;
+  model::DestroyScoreEvaluation eval;  // rebuilt from run.evaluation
 
   // The forward model and strategy for the current upgrades (rebuilt when they change).
   std::array<model::Upgrades, 2> upgrades{};
@@ -117,6 +118,7 @@ struct Planner::Impl {
     config.validate();
     spec = parse_algorithm_spec(config.algorithm);
     run = resolve(config, spec);
+    eval = model::DestroyScoreEvaluation(run.evaluation);
     algorithm = find_registered(spec.algorithm);
     if (graph.size() == 0) throw InvalidArgument("Planner: the region graph has no regions");
     executor = sched::make_executor(run.threads, run.backend);

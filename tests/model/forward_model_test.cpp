@@ -4,6 +4,7 @@
 
 #include "model_fixture.h"
 #include "staralgo/model/bias_policy.h"
+#include "staralgo/core/error.h"
 #include "staralgo/model/evaluation.h"
 
 namespace staralgo::model {
@@ -182,6 +183,41 @@ TEST(ForwardModel, FlyersUseAirNeighbours) {
   f.add(t, Player::kMax, "Zerg_Zergling", 3, 3);
   const int m = f.fm->legal_actions(t, 0, acts);
   for (int k = 0; k < m; ++k) EXPECT_NE(acts[k].target, 16);
+}
+
+// The concentration term: a side whose army stands in one region is worth more than the same
+// army split, by w times the difference in shares; at w = 0 only material counts.
+TEST(Evaluation, ConcentrationValuesAnArmyStandingTogether) {
+  ModelFixture f;
+  GameState together, split;
+  f.add(together, Player::kMax, "Terran_Marine", 8, 3);
+  f.add(together, Player::kMin, "Terran_Marine", 4, 5);
+  f.add(together, Player::kMin, "Terran_Marine", 4, 6);
+  split = together;
+  split.group(0).count = 4;
+  f.add(split, Player::kMax, "Terran_Marine", 4, 0);
+  const DestroyScoreEvaluation material;
+  EvaluationParams p;
+  p.concentration = 0.2;
+  const DestroyScoreEvaluation positional(p);
+  EXPECT_DOUBLE_EQ(material.value(*f.fm, together), 0.0);
+  EXPECT_DOUBLE_EQ(material.value(*f.fm, split), 0.0);
+  EXPECT_DOUBLE_EQ(positional.concentration(*f.fm, together, Player::kMax), 1.0);
+  EXPECT_DOUBLE_EQ(positional.concentration(*f.fm, together, Player::kMin), 0.5);
+  EXPECT_DOUBLE_EQ(positional.value(*f.fm, together), 0.2 * 0.5);
+  EXPECT_DOUBLE_EQ(positional.value(*f.fm, split), 0.0);
+  // Buildings stay where they are built: they do not count towards an army's share.
+  f.add(split, Player::kMax, "Terran_Bunker", 1, 7);
+  EXPECT_DOUBLE_EQ(positional.concentration(*f.fm, split, Player::kMax), 0.5);
+  // A side without mobile units has no share; values stay within [-1, 1].
+  GameState empty;
+  f.add(empty, Player::kMax, "Terran_Marine", 1, 3);
+  EXPECT_DOUBLE_EQ(positional.value(*f.fm, empty), 1.0);
+  EvaluationParams bad;
+  bad.concentration = 1.5;
+  EXPECT_THROW(DestroyScoreEvaluation{bad}, InvalidArgument);
+  bad.concentration = std::nan("");
+  EXPECT_THROW(DestroyScoreEvaluation{bad}, InvalidArgument);
 }
 
 // Conformance over many random playouts: time is monotone, counts never grow, playouts end.

@@ -554,7 +554,8 @@ TEST(PlannerProduction, SnapshotProductionIsValidatedAndUsed) {
 INSTANTIATE_TEST_SUITE_P(PlannerVariants, EveryAlgorithm,
                          ::testing::Values("mctscd:root=naive", "mctscd:root=naive,stability=0", "mctscd:defends=1", "mctscd:settle=1", "mctscd:minimax=0", "mctscd:minimax_at=both,line_visits=3", "mctscd:crn=1",
                                            "mctscd:long_moves=1", "mctscd:quiet=480,quiet_max=1440", "negamax:long_moves=1",
-                                           "mctscd:line_stability=1,stability_margin=0.01"),
+                                           "mctscd:line_stability=1,stability_margin=0.01", "mctscd:concentration=0.1",
+                                           "negamax:concentration=0.1"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)
@@ -574,6 +575,32 @@ TEST(PlannerScripts, BothActionSpacesPlanAndScriptsAreDeterministic) {
       EXPECT_EQ(x.orders[i].target_region, y.orders[i].target_region);
     }
     EXPECT_EQ(x.stats.iterations, 200u);
+  }
+}
+
+// The concentration term of the evaluation: two squads standing apart, no enemy within the
+// horizon's reach. On material alone every plan is worth the same and the squads keep holding;
+// valued by concentration as well, the search brings them together.
+TEST(PlannerEvaluation, ConcentrationBringsASplitArmyTogether) {
+  Snapshot s;
+  s.frame = 1000;
+  s.squads.push_back(squad(1, {unit("Terran_Marine", 6, 0)}));
+  s.squads.push_back(squad(2, {unit("Terran_Marine", 6, 2)}));
+  s.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
+  s.enemies.push_back(unit("Protoss_Nexus", 1, 9));
+  s.enemies.push_back(unit("Protoss_Zealot", 2, 9));
+  auto moves_together = [](const Plan& p) {
+    // Region ids are positions on the line: a squad closes in when its target lies between.
+    for (const SquadOrder& o : p.orders)
+      if (o.order == model::Order::kMove && o.target_region == 1) return true;
+    return false;
+  };
+  for (double w : {0.0, 1.0}) {
+    auto cfg = make_config([&](PlannerConfig& c) { c.algorithm = fmt::format("mctscd:concentration={}", w); });
+    Planner p(test::line_graph(10), cfg);
+    const Plan plan = p.plan(s, SearchBudget::capped(400));
+    ASSERT_EQ(plan.orders.size(), 2u);
+    EXPECT_EQ(moves_together(plan), w > 0) << "concentration " << w;
   }
 }
 

@@ -18,15 +18,32 @@ class Evaluation {
   virtual double value(const ForwardModel& m, const GameState& s) const noexcept = 0;
 };
 
+/// Terms beside the material balance.
+struct EvaluationParams {
+  bool hp_weighted = true;  ///< a group counts in proportion to its remaining hit points
+  /// Weight w of the concentration term: v = (1 - w) * material + w * (C_max - C_min), where C_p
+  /// is the share of p's mobile army (destroy score) standing in its largest region — an army
+  /// split over regions can be beaten in parts (plan-quality issue, item 4). 0 = material only,
+  /// as the original (and DestroyScoreEvaluation(bool)); the planner's default is 0.1
+  /// (docs/algorithms.md, "Evaluation and discount").
+  double concentration = 0.0;
+  void validate() const;  ///< throws InvalidArgument naming the field
+};
+
 class DestroyScoreEvaluation final : public Evaluation {
  public:
-  explicit DestroyScoreEvaluation(bool hp_weighted = true) : hp_weighted_(hp_weighted) {}
+  explicit DestroyScoreEvaluation(bool hp_weighted = true) { params_.hp_weighted = hp_weighted; }
+  explicit DestroyScoreEvaluation(const EvaluationParams& params);
   double value(const ForwardModel& m, const GameState& s) const noexcept override;
   /// The summed (hp-weighted) destroy score of one side.
   double side_score(const ForwardModel& m, const GameState& s, Player p) const noexcept;
+  /// The share of p's mobile worth in the region where most of it stands (0 when it has none).
+  double concentration(const ForwardModel& m, const GameState& s, Player p) const noexcept;
+  const EvaluationParams& params() const noexcept { return params_; }
 
  private:
-  bool hp_weighted_;
+  double worth(const ForwardModel& m, const Group& g) const noexcept;
+  EvaluationParams params_;
 };
 
 }  // namespace staralgo::model
