@@ -24,8 +24,8 @@ struct EvaluationParams {
   /// Weight w of the concentration term: v = (1 - w) * material + w * (C_max - C_min), where C_p
   /// is the share of p's mobile army (destroy score) standing in its largest region — an army
   /// split over regions can be beaten in parts (plan-quality issue, item 4). 0 = material only,
-  /// as the original (and DestroyScoreEvaluation(bool)); the planner's default is 0.1
-  /// (docs/algorithms.md, "Evaluation and discount").
+  /// the default: at 0.1 MCTSCD beat material-only Negamax more often but self-play turned to
+  /// draws and time stopped paying (docs/algorithms.md, "Evaluation and discount").
   double concentration = 0.0;
   void validate() const;  ///< throws InvalidArgument naming the field
 };

@@ -36,22 +36,15 @@
 
 namespace staralgo::planner {
 
-/// The planner's evaluation: concentration weight 0.1 (measured in docs/results.md).
-inline model::EvaluationParams default_evaluation() noexcept {
-  model::EvaluationParams e;
-  e.concentration = 0.1;
-  return e;
-}
-
 struct PlannerConfig {
   /// The algorithm and its parameters, "name[:key=value,...]" (planner/algorithm_spec.h), e.g.
   /// "mctscd", "mctscd:c=0.7,parallel=tree", "negamax:depth=8,actions=orders". `staralgo
   /// algorithms` (or algorithms_help()) lists every algorithm with its keys and defaults.
   std::string algorithm = "mctscd";
   model::ModelParams model;          ///< the planner's forward model (spec keys combat, retreat, convoy override)
-  /// How searches value a state: material and, at weight 0.1, army concentration (spec key
-  /// concentration overrides; 0 is the material balance alone).
-  model::EvaluationParams evaluation = default_evaluation();
+  /// How searches value a state: the material balance, and army concentration at the weight
+  /// `concentration` (spec key of the same name; 0 by default, docs/algorithms.md says why).
+  model::EvaluationParams evaluation;
   int threads = 1;                   ///< search workers, 1..16 (spec key threads overrides)
   sched::Backend backend = sched::Backend::kAuto;
   std::uint64_t seed = 1;            ///< for every randomised algorithm (spec key seed overrides)
