@@ -96,8 +96,8 @@ Weapon read_weapon(const detail::CsvTable& t, std::size_t row, const std::string
 }
 
 
-// Brood War's minimum of half a point per hit below; a bound far above any real weapon above,
-// so that damage summed over a fight cannot overflow either.
+// Brood War's minimum of half a point per hit below (it also takes any negative difference);
+// above, 2^30 (4 million points a hit), far beyond any real weapon, so the result fits an int.
 int clamp_hit_256(std::int64_t dmg_256) noexcept {
   constexpr std::int64_t kMaxHit256 = std::int64_t{1} << 30;
   return static_cast<int>(std::clamp<std::int64_t>(dmg_256, 128, kMaxHit256));
@@ -250,7 +250,6 @@ int UnitCatalog::hp_damage_per_hit_256(const Weapon& w, int weapon_level, const 
   // In 64 bits: table statistics reach 1e6 (csv_table.h), and 1e6 * 256 * 256 overflows an int.
   std::int64_t dmg = (std::int64_t{w.damage} + std::int64_t{w.bonus_per_upgrade} * weapon_level) * 256;
   if (w.damage_type != DamageType::kIgnoreArmor) dmg -= (std::int64_t{target.armor} + armor_level) * 256;
-  if (dmg < 0) dmg = 0;
   dmg = dmg * kRatio[static_cast<int>(w.damage_type)][static_cast<int>(target.size)] / 256;
   return clamp_hit_256(dmg);
 }

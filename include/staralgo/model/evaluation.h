@@ -39,7 +39,6 @@ class DestroyScoreEvaluation final : public Evaluation {
   double side_score(const ForwardModel& m, const GameState& s, Player p) const noexcept;
   /// The share of p's mobile worth in the region where most of it stands (0 when it has none).
   double concentration(const ForwardModel& m, const GameState& s, Player p) const noexcept;
-  const EvaluationParams& params() const noexcept { return params_; }
 
  private:
   double worth(const ForwardModel& m, const Group& g) const noexcept;
