@@ -1,4 +1,5 @@
-// `staralgo fidelity [--data FILE] [--json]`: combat-model winner agreement with SparCraft fights.
+// `staralgo fidelity [--data FILE] [--json] [--disagreements]`: combat-model winner agreement with
+// SparCraft fights, and the fights a model gets wrong.
 #include <fmt/format.h>
 
 #include <fstream>
@@ -18,7 +19,11 @@ struct FidelityOptions {
   std::string data = "data/combats/sparcraft_dev.jsonl";
   float splash = 0.0f;
   bool json = false;
+  bool disagreements = false;  ///< list the fights each model gets wrong
 };
+
+// The predictor that scores the model `staralgo combat` runs (Decreased DPF, its defaults).
+constexpr const char* kCombatModel = "decreased";
 
 int run_fidelity(const FidelityOptions& o) {
   const std::string text = read_text_file(o.data);
@@ -36,6 +41,11 @@ int run_fidelity(const FidelityOptions& o) {
       j["fights"] = r.all.fights;
       j["agreement"] = r.all.rate();
       for (const auto& [cat, s] : r.by_category) j["by_category"][cat] = {{"fights", s.fights}, {"agreement", s.rate()}};
+      if (o.disagreements) {
+        auto& list = j["disagreements"] = nlohmann::ordered_json::array();
+        for (const auto& d : r.disagreements)
+          list.push_back({{"id", d.id}, {"category", d.category}, {"a", d.a}, {"b", d.b}, {"winner", d.winner}, {"predicted", d.predicted}});
+      }
       arr.push_back(j);
     }
     fmt::print("{}\n", out.dump(1));
@@ -52,6 +62,14 @@ int run_fidelity(const FidelityOptions& o) {
     fmt::print("\n");
   }
   fmt::print("fights scored: {} (left out: {})\n", reports.front().all.fights, reports.front().skipped);
+  if (o.disagreements)
+    for (const auto& r : reports) {
+      if (r.predictor != kCombatModel) continue;
+      fmt::print("\nfights '{}' gets wrong ({} of {}): id, category, winner / predicted, armies\n", r.predictor,
+                 r.disagreements.size(), r.all.fights);
+      for (const auto& d : r.disagreements)
+        fmt::print("{} {} {} / {}: {}  vs  {}\n", d.id, d.category, d.winner, d.predicted, d.a, d.b);
+    }
   return 0;
 }
 }  // namespace
@@ -62,6 +80,8 @@ Command register_fidelity(CLI::App& app) {
   sub->add_option("--data", o->data, "JSON-lines fights file")->capture_default_str();
   sub->add_option("--splash", o->splash, "splash weight for the Brood War models")->capture_default_str();
   sub->add_flag("--json", o->json, "Print JSON");
+  sub->add_flag("--disagreements", o->disagreements,
+                "List the fights the model `combat` runs gets wrong (with --json: every model's)");
   return {sub, [o] { return run_fidelity(*o); }};
 }
 

@@ -110,6 +110,11 @@ std::vector<FidelityReport> evaluate_fidelity(const UnitCatalog& catalog, const 
       }
       const Army a = read_army(catalog, j.at("a"), where), b = read_army(catalog, j.at("b"), where);
       const std::string category = j.value("category", std::string("uncategorised"));
+      const auto army_text = [&](const Army& army) {
+        std::string out;
+        for (const auto& e : army) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", e.count, catalog.type(e.type).name);
+        return out;
+      };
       for (std::size_t i = 0; i < predictors.size(); ++i) {
         const auto& p = predictors[i];
         const char* predicted = "draw";  // a literal, not a std::string (GCC 12's -Wrestrict false positive)
@@ -126,6 +131,10 @@ std::vector<FidelityReport> evaluate_fidelity(const UnitCatalog& catalog, const 
         r.all.agree += ok;
         ++r.by_category[category].fights;
         r.by_category[category].agree += ok;
+        if (!ok) {
+          const std::string id = j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>() : fmt::format("line {}", line_no);
+          r.disagreements.push_back({id, category, army_text(a), army_text(b), winner, predicted});
+        }
       }
     } catch (const nlohmann::json::exception& e) {
       throw ParseError(fmt::format("{}: {}", where, e.what()));

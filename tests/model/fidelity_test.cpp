@@ -38,6 +38,34 @@ TEST(Fidelity, BroodWarRulesBeatTheNaiveRule) {
   // The first volley is worth something on the close fights (measured 61.0 -> 67.6 %).
   EXPECT_GT(decreased.by_category.at("boundary").rate(), smooth.by_category.at("boundary").rate() + 0.03);
   EXPECT_GE(decreased.all.rate(), smooth.all.rate());
+  // The disagreements listed are exactly the fights not agreed with.
+  for (const auto& r : reports) {
+    EXPECT_EQ(static_cast<int>(r.disagreements.size()), r.all.fights - r.all.agree) << r.predictor;
+    for (const auto& d : r.disagreements) EXPECT_NE(d.winner, d.predicted) << d.id;
+  }
+}
+
+// Two fights with known answers: 10 Marines beat 1 Marine (every model agrees); 1 Zealot
+// "beats" 12 Zerglings by the file's word, which no model predicts — so it is the one
+// disagreement listed, with its id, armies and both winners.
+TEST(Fidelity, DisagreementsListEveryFightAModelGetsWrong) {
+  const std::string jsonl =
+      "{\"id\":\"easy\",\"category\":\"same_type\",\"winner\":\"a\",\"a\":[{\"type\":\"Terran_Marine\",\"count\":10}],"
+      "\"b\":[{\"type\":\"Terran_Marine\",\"count\":1}]}\n"
+      "{\"category\":\"boundary\",\"winner\":\"a\",\"a\":[{\"type\":\"Protoss_Zealot\",\"count\":1}],"
+      "\"b\":[{\"type\":\"Zerg_Zergling\",\"count\":12}]}\n";
+  const auto reports = evaluate_fidelity(UnitCatalog::standard(), jsonl, standard_fidelity_predictors(), "two.jsonl");
+  for (const auto& r : reports) {
+    EXPECT_EQ(r.all.fights, 2) << r.predictor;
+    ASSERT_EQ(r.disagreements.size(), 1u) << r.predictor;
+    const auto& d = r.disagreements.front();
+    EXPECT_EQ(d.id, "line 2");  // no id: the line names it
+    EXPECT_EQ(d.category, "boundary");
+    EXPECT_EQ(d.a, "1 Protoss_Zealot");
+    EXPECT_EQ(d.b, "12 Zerg_Zergling");
+    EXPECT_EQ(d.winner, "a");
+    EXPECT_EQ(d.predicted, "b");
+  }
 }
 
 TEST(Fidelity, MalformedLinesNameTheLine) {

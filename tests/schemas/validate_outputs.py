@@ -18,7 +18,7 @@ runs = {
     "algorithms": ["algorithms"],
     "units": ["units"],
     "unit": ["units", "Protoss_Zealot"],
-    "fidelity": ["fidelity", "--data", f"{data}/combats/sparcraft_dev.jsonl"],
+    "fidelity": ["fidelity", "--data", f"{data}/combats/sparcraft_dev.jsonl", "--disagreements"],
 }
 failed = 0
 for name, args in runs.items():

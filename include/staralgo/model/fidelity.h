@@ -18,11 +18,21 @@ struct FidelityScore {
   double rate() const noexcept { return fights ? static_cast<double>(agree) / fights : 0.0; }
 };
 
+/// One scored fight the predictor got wrong, for reading the errors one by one.
+struct FidelityDisagreement {
+  std::string id;         ///< the fight's "id" (its line number when it has none)
+  std::string category;
+  std::string a, b;       ///< the armies, as `staralgo combat --a/--b` takes them
+  std::string winner;     ///< the finer simulator's: "a" or "b"
+  std::string predicted;  ///< "a", "b" or "draw"
+};
+
 struct FidelityReport {
   std::string predictor;                        ///< e.g. "decreased"
   FidelityScore all;
   std::map<std::string, FidelityScore> by_category;
   int skipped = 0;                              ///< left out (caveats, draws)
+  std::vector<FidelityDisagreement> disagreements;  ///< in file order
 };
 
 /// A predictor: the combat model with options, or the naive "hit points x damage per frame" rule
