@@ -46,6 +46,9 @@ struct Settings {
   /// visits (else it keeps its script).
   int line_visits = 8;
   bool line_stability = false;
+  /// Over scripts: search ahead at calls where no squad of ours is free (Strategy::ponder);
+  /// against Negamax 0.632 over 300 games against 0.562 without (docs/results.md).
+  bool ponder = true;
 };
 
 const ParamSchema<Settings>& schema() {
@@ -110,6 +113,8 @@ const ParamSchema<Settings>& schema() {
     t.flag("line_stability", "scripts: a later squad of the line, too, leaves its script only for a clearly better option",
            [](Settings& x) -> auto& { return x.line_stability; });
     t.flag("per_squad", "scripts: one search per squad with its share of the budget", [](Settings& x) -> auto& { return x.per_squad; });
+    t.flag("ponder", "scripts: at calls where no squad of ours is free, search ahead so the next decision starts from a grown tree",
+           [](Settings& x) -> auto& { return x.ponder; });
     t.choice<bool>("root", "scripts: the root's joint decision by a tree over the squads in turn, or NaiveMC's combinatorial bandit (one thread)",
                    {{"tree", false}, {"naive", true}}, [](Settings& x) -> auto& { return x.naive_root; });
     t.number("explore", 0, 1, "root=naive: probability that an iteration draws each squad from its own bandit (else the best joint action)",
@@ -139,11 +144,19 @@ class MctscdStrategy final : public Strategy {
 class PortfolioMctscdStrategy final : public Strategy {
  public:
   PortfolioMctscdStrategy(const StrategyContext& c, const search::MctscdParams& p, const model::PortfolioParams& portfolio, bool per_squad,
-                          int line_visits, bool line_stability)
+                          int line_visits, bool line_stability, bool ponder)
       : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), stability_(portfolio.stability),
         stability_margin_(portfolio.stability_margin),
         infer_(portfolio.infer_opponent), per_squad_(per_squad), min_line_visits_(static_cast<std::uint64_t>(line_visits)),
-        line_stability_(line_stability) {}
+        line_stability_(line_stability), ponder_(ponder && p.reuse_tree && !per_squad) {}
+  search::SearchStats ponder(const model::GameState& root, const SearchBudget& budget, Executor& executor) noexcept override {
+    if (!ponder_) return {};
+    model::GameState start = root;
+    if (infer_) game_.infer_scripts(start, Player::kMin);
+    // The root is the next decision point (the enemy's, or ours when a squad arrives); the
+    // tree stays for the next call to reuse.
+    return engine_.search(start, budget, executor).stats;
+  }
   void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
     model::GameState start = root;
     if (infer_) game_.infer_scripts(start, Player::kMin);
@@ -256,6 +269,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   bool per_squad_;
   std::uint64_t min_line_visits_;
   bool line_stability_;
+  bool ponder_;
 };
 
 // The root's joint decision by NaiveMC: every squad at the root frame at once. Plan stability
@@ -316,7 +330,7 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
     np.seed = p.seed;
     return std::make_unique<PortfolioNaiveStrategy>(c, np, st.portfolio);
   }
-  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad, st.line_visits, st.line_stability);
+  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad, st.line_visits, st.line_stability, st.ponder);
   return std::make_unique<MctscdStrategy>(c.game, p);
 }
 

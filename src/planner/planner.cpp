@@ -261,8 +261,9 @@ Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
     im.decision.has_move = false;  // every squad is committed (or the game is decided): nothing to choose
     im.decision.n_actions = 0;
     im.decision.value = 0;
-    im.decision.stats = {};
     im.decision.n_options = 0;
+    // A strategy that keeps its tree may search ahead meanwhile (MCTSCD's `ponder`).
+    im.decision.stats = im.model->terminal(root.state) ? search::SearchStats{} : im.strategy->ponder(root.state, budget, *im.executor);
   }
   Plan p = im.make_plan(root, im.decision);
   if (im.decision.has_move) im.remember_scripts(root, im.decision, p.orders);

@@ -50,6 +50,14 @@ class Strategy {
   virtual ~Strategy() = default;
   /// Decides at `root` (a normalised kMax decision) within `budget`. Never throws.
   virtual void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept = 0;
+  /// Called instead of decide() when kMax has nothing to decide at `root` (every group is
+  /// under way): a strategy that keeps its tree between calls may spend the budget searching
+  /// ahead, so that the call where a squad is next free starts from a grown tree. Returns what
+  /// the search did (all zeros when the strategy does not ponder). Never throws.
+  virtual search::SearchStats ponder(const model::GameState& root, const SearchBudget& budget, Executor& executor) noexcept {
+    (void)root, (void)budget, (void)executor;
+    return {};
+  }
   /// True when more time can improve the decision (the async loop keeps searching).
   virtual bool anytime() const noexcept { return false; }
   /// True when every call starts its search afresh (Negamax's deepening, helped only by its

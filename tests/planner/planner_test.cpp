@@ -507,6 +507,48 @@ TEST(PlannerOrders, CommittedSquadsKeepTheirOrders) {
   }
 }
 
+// While every squad of ours is under way there is nothing to decide: with `ponder` MCTSCD
+// spends the call searching ahead (the orders stay as they are), and the call where the
+// squads have arrived starts from that tree.
+TEST(PlannerPonder, SearchesAheadWhileEverySquadIsUnderWayAndTheNextCallReusesIt) {
+  Snapshot moving;
+  moving.frame = 1000;
+  moving.squads.push_back(squad(7, {unit("Terran_Marine", 10, 1), unit("Terran_Medic", 2, 1)}));
+  moving.squads.push_back(squad(3, {unit("Terran_Vulture", 4, 4)}));
+  moving.squads[0].order = OrderObservation{model::Order::kMove, 2, std::nullopt, 1060, 990};
+  moving.squads[1].order = OrderObservation{model::Order::kMove, 8, std::nullopt, 1060, 990};
+  moving.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
+  UnitObservation zealots = unit("Protoss_Zealot", 4, 10), dragoons = unit("Protoss_Dragoon", 3, 14);
+  zealots.order = OrderObservation{model::Order::kMove, 11, std::nullopt, 1500, 990};  // the enemy is under way too
+  dragoons.order = OrderObservation{model::Order::kMove, 13, std::nullopt, 1500, 990};
+  moving.enemies.push_back(zealots);
+  moving.enemies.push_back(dragoons);
+  moving.enemies.push_back(unit("Protoss_Nexus", 1, 15));
+  Snapshot arrived = moving;
+  arrived.frame = 1060;
+  for (auto& sq : arrived.squads) {
+    for (auto& u : sq.units) u.region = sq.order->target;
+    sq.order.reset();
+  }
+  for (const bool ponder : {false, true}) {
+    Planner planner(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = ponder ? "mctscd" : "mctscd:ponder=0"; }));
+    const Plan waiting = planner.plan(moving, SearchBudget::capped(200));
+    ASSERT_EQ(waiting.orders.size(), 2u);
+    for (const SquadOrder& o : waiting.orders) EXPECT_EQ(o.order, model::Order::kMove) << "ponder " << ponder;
+    EXPECT_EQ(waiting.orders[0].target_region, 2);
+    EXPECT_EQ(waiting.orders[1].target_region, 8);
+    const Plan next = planner.plan(arrived, SearchBudget::capped(200));
+    ASSERT_EQ(next.orders.size(), 2u);
+    if (ponder) {
+      EXPECT_EQ(waiting.stats.iterations, 200u);
+      EXPECT_GT(next.stats.reused_nodes, 0u);
+    } else {
+      EXPECT_EQ(waiting.stats.iterations, 0u);
+      EXPECT_EQ(next.stats.reused_nodes, 0u);
+    }
+  }
+}
+
 TEST(PlannerOrders, BadOrdersAreNamedErrors) {
   Planner planner(test::grid_graph());
   Snapshot s = skirmish();
