@@ -46,9 +46,10 @@ struct Settings {
   /// visits (else it keeps its script).
   int line_visits = 8;
   bool line_stability = false;
-  /// Over scripts: search ahead at calls where no squad of ours is free (Strategy::ponder);
-  /// against Negamax 0.632 over 300 games against 0.562 without (docs/results.md).
-  bool ponder = true;
+  /// Over scripts: search ahead at calls where no squad of ours is free (Strategy::ponder).
+  /// Off: against Negamax 0.597 over 500 games against 0.590 without (docs/results.md), not
+  /// worth the budget it spends on calls that would otherwise cost nothing.
+  bool ponder = false;
 };
 
 const ParamSchema<Settings>& schema() {

@@ -507,9 +507,9 @@ TEST(PlannerOrders, CommittedSquadsKeepTheirOrders) {
   }
 }
 
-// While every squad of ours is under way there is nothing to decide: with `ponder` MCTSCD
+// While every squad of ours is under way there is nothing to decide: with `ponder=1` MCTSCD
 // spends the call searching ahead (the orders stay as they are), and the call where the
-// squads have arrived starts from that tree.
+// squads have arrived starts from that tree; without it such a call searches nothing.
 TEST(PlannerPonder, SearchesAheadWhileEverySquadIsUnderWayAndTheNextCallReusesIt) {
   Snapshot moving;
   moving.frame = 1000;
@@ -531,7 +531,7 @@ TEST(PlannerPonder, SearchesAheadWhileEverySquadIsUnderWayAndTheNextCallReusesIt
     sq.order.reset();
   }
   for (const bool ponder : {false, true}) {
-    Planner planner(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = ponder ? "mctscd" : "mctscd:ponder=0"; }));
+    Planner planner(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = ponder ? "mctscd:ponder=1" : "mctscd"; }));
     const Plan waiting = planner.plan(moving, SearchBudget::capped(200));
     ASSERT_EQ(waiting.orders.size(), 2u);
     for (const SquadOrder& o : waiting.orders) EXPECT_EQ(o.order, model::Order::kMove) << "ponder " << ponder;

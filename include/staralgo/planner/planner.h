@@ -65,7 +65,10 @@ class Planner {
 
   /// Plans synchronously. Blocks up to the budget (plus a small overrun). Allocates for the
   /// result and while the search warms up. Throws InvalidArgument for a bad snapshot. A snapshot
-  /// with no squads gives an empty plan; one with no enemies gives hold orders.
+  /// with no squads gives an empty plan; one with no enemies gives hold orders. When every
+  /// squad is under way there is nothing to decide: the plan keeps their orders and the call
+  /// returns at once — unless MCTSCD's `ponder=1` spends the budget searching ahead for the
+  /// next decision.
   Plan plan(const Snapshot& snapshot, const SearchBudget& budget);
 
   /// Starts searching `snapshot` in the background; returns at once. Thread: the bot's.
