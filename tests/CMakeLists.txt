@@ -58,6 +58,11 @@ if(TARGET staralgo)
   add_test(NAME cli.json_outputs_match_schemas
            COMMAND ${STARALGO_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate_outputs.py ${SA} ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/docs/schemas)
   set_tests_properties(cli.json_outputs_match_schemas PROPERTIES LABELS "unit;cli" TIMEOUT 300)
+  # The generalisation scenarios (scripts/make_variants.py, docs/results.md): deterministic
+  # mirrors that load, plan and play.
+  add_test(NAME cli.variant_mirrors_play
+           COMMAND ${STARALGO_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_play.py ${SA} ${PROJECT_SOURCE_DIR}/scripts ${PROJECT_SOURCE_DIR}/data/scenarios)
+  set_tests_properties(cli.variant_mirrors_play PROPERTIES LABELS "unit;cli" TIMEOUT 600 PASS_REGULAR_EXPRESSION "variants: 0 failures")
   # Every hostile input we know of is a named error or a correct run: no internal error, crash,
   # hang or raw binary on stderr (the reliability issue's list and the fuzz regressions).
   add_test(NAME cli.bad_inputs_give_named_errors

@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""The variant mirrors of scripts/make_variants.py (docs/results.md, "Generalisation") are
+scenarios the planner can play: the generator is deterministic, every variant is a mirror (both
+sides the same army, buildings and production), each one loads and plans, and one game of each
+set is played to its end.
+
+Usage: variants_play.py STARALGO SCRIPTS_DIR SCENARIOS_DIR
+"""
+import filecmp
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+
+def army(side):
+    units = sorted((u["type"], u["count"]) for q in side["squads"] for u in q["units"])
+    production = sorted((p["start"], p["every"], tuple(sorted((u["type"], u["count"]) for u in p["units"])))
+                        for p in side.get("production", []))
+    return units, sorted(b["type"] for b in side.get("buildings", [])), production, side.get("upgrades", "")
+
+
+def main() -> int:
+    sa, scripts, scenarios = sys.argv[1:4]
+    failures = []
+    tmp = tempfile.mkdtemp(prefix="staralgo-variants-")
+    for shift in (3, 5):
+        outs = [os.path.join(tmp, f"s{shift}-{k}") for k in (0, 1)]
+        for out in outs:
+            subprocess.run([sys.executable, os.path.join(scripts, "make_variants.py"), "--scenarios", scenarios,
+                            "--out", out, "--shift", str(shift)], check=True, capture_output=True)
+        files = sorted(glob.glob(os.path.join(outs[0], "*.json")))
+        mirrors = glob.glob(os.path.join(scenarios, "*-mirror.json"))
+        if len(files) != len(mirrors):
+            failures.append(f"shift {shift}: {len(files)} variants for {len(mirrors)} mirrors")
+        names = [os.path.basename(f) for f in files]
+        same, diff, errs = filecmp.cmpfiles(outs[0], outs[1], names, shallow=False)
+        if diff or errs:
+            failures.append(f"shift {shift}: two runs differ in {diff + errs}")
+        for f in files:
+            s = json.load(open(f))
+            if army(s["sides"][0]) != army(s["sides"][1]):
+                failures.append(f"{f}: the two sides differ")
+            r = subprocess.run([sa, "plan", "--scenario", f, "--budget-ms", "0", "--iterations", "30", "--json"],
+                               capture_output=True, text=True, timeout=120)
+            if r.returncode != 0:
+                failures.append(f"{f}: plan exit {r.returncode}: {r.stderr.strip()}")
+                continue
+            plan = json.loads(r.stdout)["plan"]
+            if len(plan) != len(s["sides"][0]["squads"]):
+                failures.append(f"{f}: {len(plan)} orders for {len(s['sides'][0]['squads'])} squads")
+        if files:
+            r = subprocess.run([sa, "match", "--scenario", files[0], "--a", "mctscd", "--b", "negamax", "--games", "1",
+                                "--budget-ms", "0", "--iterations", "5", "--json", "--quiet"],
+                               capture_output=True, text=True, timeout=300)
+            if r.returncode != 0 or json.loads(r.stdout)["games"] != 1:
+                failures.append(f"{files[0]}: match exit {r.returncode}: {r.stderr.strip()}")
+    shutil.rmtree(tmp, ignore_errors=True)
+    for f in failures:
+        print("FAIL", f)
+    print(f"variants: {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
