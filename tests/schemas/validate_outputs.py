@@ -10,8 +10,9 @@ import jsonschema
 staralgo, data, schemas = sys.argv[1:4]
 runs = {
     "plan": ["plan", "--scenario", f"{data}/scenarios/destination-small.json", "--iterations", "20", "--budget-ms", "0"],
-    "match": ["match", "--scenario", f"{data}/scenarios/fightingspirit-small.json", "--a", "hold", "--b", "attack-nearest",
-              "--games", "2", "--iterations", "1", "--budget-ms", "0", "--quiet"],
+    "match": ["match", "--scenario", f"{data}/scenarios/fightingspirit-small.json", "--scenario",
+              f"{data}/scenarios/destination-small.json", "--a", "hold", "--b", "attack-nearest",
+              "--games", "4", "--iterations", "1", "--budget-ms", "0", "--quiet"],
     "bench": ["bench", "--data", data],
     "combat": ["combat", "--a", "4 Terran_Marine", "--b", "3 Zerg_Zergling"],
     "map": ["map", "analyze", f"{data}/maps/sscait/Python.map"],
@@ -33,6 +34,13 @@ for name, args in runs.items():
     try:
         jsonschema.validate(doc, schema, cls=jsonschema.Draft202012Validator)
         print(f"{name}: valid ({doc['format']} {doc['version']})")
+        if name == "match":  # the per-scenario split adds up to the totals
+            per = doc["per_scenario"]
+            sums = {k: sum(p[k] for p in per) for k in ("games", "a_wins", "b_wins", "draws")}
+            totals = {k: doc[k] for k in sums}
+            if [p["scenario"] for p in per] != doc["scenarios"] or sums != totals or any(p["games"] != 2 for p in per):
+                print(f"match: per_scenario {per} does not add up to {totals}")
+                failed += 1
     except jsonschema.ValidationError as e:
         print(f"{name}: INVALID at {list(e.absolute_path)}: {e.message}")
         failed += 1
