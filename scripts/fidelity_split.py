@@ -19,32 +19,43 @@ import sys
 LEFT_OUT = ("goliath_air_weapon", "scout_air_weapon", "one_sided")  # as staralgo fidelity
 
 
+def scored(fight):
+    """True for the fights staralgo fidelity scores."""
+    return fight["winner"] != "draw" and not any(c in LEFT_OUT for c in fight.get("caveats", []))
+
+
+def load_units(path="data/units/bw_units.csv"):
+    return {r["name"]: r for r in csv.DictReader(open(path))}
+
+
+def melee_share(army, units):
+    """The share of an army's hit points and shields in mobile units reaching at most 32 px."""
+    total = melee = 0.0
+    for e in army:
+        u = units[e["type"]]
+        pool = (float(u["hit_points"]) + float(u["shields"])) * e["count"]
+        reach = float(u["ground_max_range_px"]) if u["ground_max_range_px"] else float("inf")
+        total += pool
+        if u["category"] == "unit" and reach <= 32:
+            melee += pool
+    return melee / total if total else 0.0
+
+
 def main():
     report = json.load(open(sys.argv[1]))
     fights = sys.argv[2] if len(sys.argv) > 2 else "data/combats/sparcraft_dev.jsonl"
-    units = {r["name"]: r for r in csv.DictReader(open(sys.argv[3] if len(sys.argv) > 3 else "data/units/bw_units.csv"))}
+    units = load_units(sys.argv[3]) if len(sys.argv) > 3 else load_units()
     model = next(p for p in report["predictors"] if p["predictor"] == "decreased")
     wrong = {d["id"] for d in model["disagreements"]}
-
-    def melee_share(army):
-        total = melee = 0.0
-        for e in army:
-            u = units[e["type"]]
-            pool = (float(u["hit_points"]) + float(u["shields"])) * e["count"]
-            reach = float(u["ground_max_range_px"]) if u["ground_max_range_px"] else float("inf")
-            total += pool
-            if u["category"] == "unit" and reach <= 32:
-                melee += pool
-        return melee / total if total else 0.0
 
     count = collections.Counter()
     for n, line in enumerate(open(fights), 1):
         if not line.strip():
             continue
         j = json.loads(line)
-        if j["winner"] == "draw" or any(c in LEFT_OUT for c in j.get("caveats", [])):
+        if not scored(j):
             continue
-        a, b = melee_share(j["a"]), melee_share(j["b"])
+        a, b = melee_share(j["a"], units), melee_share(j["b"], units)
         d = a - b if j["winner"] == "a" else b - a
         kind = "more melee won" if d > 0.3 else "more ranged won" if d < -0.3 else "mixed"
         shields = "shield caveat" if "shields_as_hp" in j.get("caveats", []) else "no shield caveat"

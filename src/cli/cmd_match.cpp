@@ -134,26 +134,10 @@ void write_pictures(const std::string& dir, const MatchOptions& o, const Loaded&
   }
 }
 
-// A's wins, losses and draws in each scenario (games cycle through them, so a scenario's share
-// of a match is too small to read from the totals).
-struct ScenarioTally {
-  int games = 0, a_wins = 0, b_wins = 0, draws = 0;
-  double score() const noexcept { return games ? (a_wins + 0.5 * draws) / games : 0.0; }
-};
-
-std::vector<ScenarioTally> tally_by_scenario(const MatchOptions& o, const planner::MatchResult& r) {
-  std::vector<ScenarioTally> t(o.scenarios.size());
-  for (const auto& g : r.records) {
-    if (g.scenario_index < 0 || static_cast<std::size_t>(g.scenario_index) >= t.size()) continue;
-    ScenarioTally& s = t[static_cast<std::size_t>(g.scenario_index)];
-    ++s.games;
-    (g.winner == 0 ? s.a_wins : g.winner == 1 ? s.b_wins : s.draws)++;
-  }
-  return t;
-}
-
 void print_result(const MatchOptions& o, const planner::MatchResult& r) {
-  const std::vector<ScenarioTally> by_scenario = tally_by_scenario(o, r);
+  // Every scenario named, also those a short match never reached.
+  std::vector<planner::ScenarioScore> by_scenario = r.per_scenario;
+  by_scenario.resize(o.scenarios.size());
   std::int64_t a_max = 0, b_max = 0;
   std::uint64_t a_it = 0, b_it = 0, decisions = 0;
   for (const auto& g : r.records) {
@@ -190,9 +174,9 @@ void print_result(const MatchOptions& o, const planner::MatchResult& r) {
     j["b_max_call_us"] = b_max;
     nlohmann::ordered_json per = nlohmann::ordered_json::array();
     for (std::size_t k = 0; k < by_scenario.size(); ++k) {
-      const ScenarioTally& s = by_scenario[k];
+      const planner::ScenarioScore& s = by_scenario[k];
       per.push_back({{"scenario", o.scenarios[k]}, {"games", s.games}, {"a_wins", s.a_wins}, {"b_wins", s.b_wins}, {"draws", s.draws},
-                     {"score_a", s.score()}});
+                     {"score_a", s.score_a}});
     }
     j["per_scenario"] = std::move(per);
     fmt::print("{}\n", j.dump());
@@ -213,8 +197,8 @@ void print_result(const MatchOptions& o, const planner::MatchResult& r) {
   fmt::print("per call: A {:.0f} iterations (slowest {} us), B {:.0f} iterations (slowest {} us)\n", a_per_call, a_max, b_per_call, b_max);
   if (by_scenario.size() > 1)
     for (std::size_t k = 0; k < by_scenario.size(); ++k) {
-      const ScenarioTally& s = by_scenario[k];
-      fmt::print("  {}: A wins {}, B wins {}, draws {} (score A {:.3f})\n", o.scenarios[k], s.a_wins, s.b_wins, s.draws, s.score());
+      const planner::ScenarioScore& s = by_scenario[k];
+      fmt::print("  {}: A wins {}, B wins {}, draws {} (score A {:.3f})\n", o.scenarios[k], s.a_wins, s.b_wins, s.draws, s.score_a);
     }
 }
 

@@ -367,7 +367,18 @@ GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, 
 void summarize(MatchResult& r, const SprtParams& sprt_params) {
   r.games = static_cast<int>(r.records.size());
   r.a_wins = r.b_wins = r.draws = 0;
-  for (const GameRecord& g : r.records) (g.winner == 0 ? r.a_wins : g.winner == 1 ? r.b_wins : r.draws)++;
+  r.per_scenario.clear();
+  for (const GameRecord& g : r.records) {
+    (g.winner == 0 ? r.a_wins : g.winner == 1 ? r.b_wins : r.draws)++;
+    if (g.scenario_index < 0) continue;
+    const auto k = static_cast<std::size_t>(g.scenario_index);
+    if (k >= r.per_scenario.size()) r.per_scenario.resize(k + 1);
+    ScenarioScore& s = r.per_scenario[k];
+    ++s.games;
+    (g.winner == 0 ? s.a_wins : g.winner == 1 ? s.b_wins : s.draws)++;
+  }
+  for (ScenarioScore& s : r.per_scenario)
+    if (s.games > 0) s.score_a = (s.a_wins + 0.5 * s.draws) / s.games;
   if (r.games == 0) return;
   const double points = r.a_wins + 0.5 * r.draws;
   r.score_a = points / r.games;

@@ -560,6 +560,11 @@ py::dict match(const std::vector<std::string>& scenarios, const std::string& a, 
   d["sprt"] = py::dict(py::arg("elo0") = sprt_params.elo0, py::arg("elo1") = sprt_params.elo1, py::arg("alpha") = sprt_params.alpha,
                        py::arg("beta") = sprt_params.beta, py::arg("llr") = r.sprt.llr, py::arg("lower") = r.sprt.lower,
                        py::arg("upper") = r.sprt.upper, py::arg("verdict") = r.sprt.verdict);
+  py::list per_scenario;
+  for (const planner::ScenarioScore& s : r.per_scenario)
+    per_scenario.append(py::dict(py::arg("games") = s.games, py::arg("a_wins") = s.a_wins, py::arg("b_wins") = s.b_wins,
+                                 py::arg("draws") = s.draws, py::arg("score_a") = s.score_a));
+  d["per_scenario"] = per_scenario;
   py::list records;
   for (std::size_t i = 0; i < r.records.size(); ++i) {
     py::dict rec = record_dict(r.records[i], static_cast<int>(i));

@@ -106,9 +106,12 @@ TEST(Match, MatchesAlternateSidesAndSummarize) {
 
 TEST(Match, SummaryMath) {
   MatchResult r;
-  for (int w : {0, 0, 0, 1, -1}) {
+  // Winners, and the scenario each game was played in (none in scenario 1).
+  const int winners[] = {0, 0, 0, 1, -1}, scenarios[] = {0, 2, 2, 0, 2};
+  for (int i = 0; i < 5; ++i) {
     GameRecord g;
-    g.winner = w;
+    g.winner = winners[i];
+    g.scenario_index = scenarios[i];
     r.records.push_back(g);
   }
   summarize(r);
@@ -116,6 +119,17 @@ TEST(Match, SummaryMath) {
   EXPECT_EQ(r.b_wins, 1);
   EXPECT_EQ(r.draws, 1);
   EXPECT_DOUBLE_EQ(r.score_a, 0.7);
+  ASSERT_EQ(r.per_scenario.size(), 3u);
+  EXPECT_EQ(r.per_scenario[0].games, 2);
+  EXPECT_EQ(r.per_scenario[0].a_wins, 1);
+  EXPECT_EQ(r.per_scenario[0].b_wins, 1);
+  EXPECT_DOUBLE_EQ(r.per_scenario[0].score_a, 0.5);
+  EXPECT_EQ(r.per_scenario[1].games, 0);
+  EXPECT_DOUBLE_EQ(r.per_scenario[1].score_a, 0.0);
+  EXPECT_EQ(r.per_scenario[2].games, 3);
+  EXPECT_EQ(r.per_scenario[2].a_wins, 2);
+  EXPECT_EQ(r.per_scenario[2].draws, 1);
+  EXPECT_DOUBLE_EQ(r.per_scenario[2].score_a, 2.5 / 3);
   EXPECT_NEAR(r.elo, -400 * std::log10(1 / 0.7 - 1), 1e-9);
   EXPECT_LT(r.ci95_low, 0.7);
   EXPECT_GT(r.ci95_high, 0.7);

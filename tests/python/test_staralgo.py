@@ -152,6 +152,8 @@ def test_match_records_and_statistics():
     r = sa.match([SMALL], **kw)
     assert r["games"] == 6 == len(r["records"])
     assert r["a_wins"] + r["b_wins"] + r["draws"] == 6
+    assert [s["games"] for s in r["per_scenario"]] == [6]
+    assert [(s["a_wins"], s["b_wins"], s["draws"]) for s in r["per_scenario"]] == [(r["a_wins"], r["b_wins"], r["draws"])]
     assert r["pairs"]["pairs"] == 3 and sum(r["pairs"]["counts"]) == 3
     assert [g["game"] for g in r["records"]] == list(range(6))
     assert [g["a_side"] for g in r["records"]] == [0, 1, 0, 1, 0, 1]

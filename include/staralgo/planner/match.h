@@ -104,6 +104,13 @@ struct GameRecord {
   std::vector<std::string> trace;
 };
 
+/// A's results in one scenario of a match (games cycle through the scenarios, so a scenario's
+/// share cannot be read from the totals).
+struct ScenarioScore {
+  int games = 0, a_wins = 0, b_wins = 0, draws = 0;
+  double score_a = 0;  ///< (wins + draws / 2) / games; 0 without games
+};
+
 struct MatchResult {
   int games = 0, a_wins = 0, b_wins = 0, draws = 0;
   double score_a = 0;               ///< (wins + draws / 2) / games
@@ -112,6 +119,8 @@ struct MatchResult {
   double elo_low = 0, elo_high = 0; ///< the Elo of the Wilson interval's ends
   PairedScore paired;               ///< over the side-swapped pairs (game 2k, 2k + 1)
   SprtResult sprt;                  ///< MatchConfig::sprt's test over the pairs
+  /// By GameRecord::scenario_index, up to the highest index played.
+  std::vector<ScenarioScore> per_scenario;
   std::vector<GameRecord> records;
 };
 
