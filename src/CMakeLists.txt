@@ -40,6 +40,7 @@ add_library(staralgo_model STATIC
   model/combat/decreased_dpf.cpp
   model/combat/lanchester.cpp
   model/forward_model.cpp
+  model/fight_memo.cpp
   model/action_generator.cpp
   model/bias_policy.cpp
   model/squad_scripts.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "fight_memo.h"
 #include "staralgo/core/error.h"
 
 namespace staralgo::model {
@@ -35,6 +36,7 @@ ForwardModel::ForwardModel(const UnitCatalog& catalog, const RegionGraph& graph,
     if (r.player != Player::kMax && r.player != Player::kMin) throw InvalidArgument(fmt::format("production[{}]: no player", i));
   }
   combat_ = CombatModel::create(params_.combat, params_.combat_params);
+  if (params_.memo_fights) memo_id_ = detail::FightMemo::new_model_id();
 }
 
 ForwardModel::~ForwardModel() = default;
@@ -276,6 +278,36 @@ CombatResult ForwardModel::resolve_combat(GameState& s, RegionId r, float frames
   return res;
 }
 
+void ForwardModel::play_fight(GameState& s, CombatInput& in, float frames) const noexcept {
+  using detail::FightMemo;
+  const std::uint64_t key = memo_id_ ? FightMemo::key(memo_id_, s, in, frames) : 0;
+  if (key && FightMemo::local().recall_outcome(key, in)) {
+    write_back(s, in);
+    return;
+  }
+  std::int16_t built[2][FightMemo::kMaxCombatants];
+  if (key)
+    for (int side = 0; side < 2; ++side)
+      for (int k = 0; k < in.n[side]; ++k) built[side][k] = in.side[side][k].group;
+  combat_->prepare(in);
+  served_delays(s, in);
+  combat_->simulate(in, frames);
+  if (key) FightMemo::local().store_outcome(key, built, in);
+  write_back(s, in);
+}
+
+float ForwardModel::fight_length(const GameState& s, CombatInput& in) const noexcept {
+  using detail::FightMemo;
+  const std::uint64_t key = memo_id_ ? FightMemo::key(memo_id_, s, in, FightMemo::kLengthTag) : 0;
+  float len = 0;
+  if (key && FightMemo::local().find_length(key, len)) return len;
+  combat_->prepare(in);
+  served_delays(s, in);
+  len = combat_->predict_length(in);
+  if (key) FightMemo::local().store_length(key, len);
+  return len;
+}
+
 void ForwardModel::settle_fights(GameState& s) const noexcept {
   const Frame now = s.frame();
   RegionId seen[kMaxGroups];
@@ -291,10 +323,7 @@ void ForwardModel::settle_fights(GameState& s) const noexcept {
       leaving |= o.region == g.region && (o.order == Order::kMove || o.order == Order::kRetreat) && o.end > now;
     if (leaving) continue;
     build_input(s, g.region, in);
-    combat_->prepare(in);
-    served_delays(s, in);
-    combat_->simulate(in, 0.0f);
-    write_back(s, in);
+    play_fight(s, in, 0.0f);
     any = true;
   }
   if (any) remove_dead(s);
@@ -306,9 +335,7 @@ void ForwardModel::schedule_attacks(GameState& s, RegionId r) const noexcept {
   if (in_contact(s, r)) {
     CombatInput in;
     build_input(s, r, in);
-    combat_->prepare(in);
-    served_delays(s, in);
-    const float len = combat_->predict_length(in);
+    const float len = fight_length(s, in);
     if (std::isfinite(len)) end = now + std::clamp<Frame>(static_cast<Frame>(std::ceil(len)), 1, params_.max_attack_frames);
   } else {
     end = now;  // nothing to fight: ready at once
@@ -444,10 +471,7 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
       if (present[k] != 3 || !in_contact_among(s, members + first[k], count[k])) continue;
       fought[k] = 1;
       build_input_among(s, members + first[k], count[k], in);
-      combat_->prepare(in);
-      served_delays(s, in);
-      combat_->simulate(in, dt);
-      write_back(s, in);
+      play_fight(s, in, dt);
       deaths = true;
     }
     // Time served in a fight counts towards the approach delay of the next step; a group not

@@ -18,7 +18,8 @@
 //    cannot happen here.
 //
 // Immutable after construction; every method is const, noexcept and allocation-free, so one
-// instance serves all search threads.
+// instance serves all search threads (what the combat model answered for a fight is remembered
+// per thread, outside the instance: src/model/fight_memo.h).
 #pragma once
 
 #include <array>
@@ -56,6 +57,11 @@ struct ModelParams {
   /// The planner assumes its tanks (and the enemy's) siege when they fight: on here, off in a
   /// free-standing fight (FightOptions), where a unit fights as named.
   DamageOptions damage{.tanks_fight_sieged = true};
+  /// Remember, per thread, what the combat model answered for fights already played or
+  /// predicted, and reuse it when the same fight comes again (src/model/fight_memo.h): the
+  /// same states and values, fewer fight simulations. false: simulate every fight (the
+  /// baseline the memo is tested and measured against).
+  bool memo_fights = true;
   /// Throws InvalidArgument naming the bad field.
   void validate() const;
 };
@@ -152,6 +158,11 @@ class ForwardModel {
   /// After prepare(): delays shortened by the time each group has already fought.
   static void served_delays(const GameState& s, CombatInput& in) noexcept;
   void schedule_attacks(GameState& s, RegionId r) const noexcept;
+  /// Prepares fight `in` (built from `s`, in build order) and plays it for `frames` (<= 0: to
+  /// its end) into `s`, or writes back the memo's outcome of the same fight.
+  void play_fight(GameState& s, CombatInput& in, float frames) const noexcept;
+  /// The frames until fight `in` (built from `s`) is decided, from the memo or the combat model.
+  float fight_length(const GameState& s, CombatInput& in) const noexcept;
   void remove_dead(GameState& s) const noexcept;
   /// The first production frame after `now` (kFrameNever when none).
   Frame next_spawn(Frame now) const noexcept;
@@ -164,6 +175,7 @@ class ForwardModel {
   DamageTable damage_;
   std::unique_ptr<CombatModel> combat_;
   std::vector<Reinforcement> production_;
+  std::uint64_t memo_id_ = 0;  ///< this model's key in the fight memo (0: memo off)
 };
 
 }  // namespace staralgo::model
