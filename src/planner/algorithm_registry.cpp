@@ -52,6 +52,8 @@ const ParamSchema<PlannerConfig>& planner_schema() {
     t.flag("convoy", "groups sent together travel at the slowest one's pace", [](PlannerConfig& c) -> auto& { return c.model.convoy; });
     t.flag("siege", "Siege Tanks in tank mode are assumed to siege when they fight",
            [](PlannerConfig& c) -> auto& { return c.model.damage.tanks_fight_sieged; });
+    t.flag("memo", "the forward model reuses fight answers already computed on this thread (0: simulate every fight; same plans)",
+           [](PlannerConfig& c) -> auto& { return c.model.memo_fights; });
     t.number("concentration", 0, 1, "weight of the army-concentration term in the evaluation (0: material only)",
              [](PlannerConfig& c) -> auto& { return c.evaluation.concentration; });
     return t;

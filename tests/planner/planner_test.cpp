@@ -109,6 +109,29 @@ TEST(Planner, CappedSearchesAreDeterministic) {
   }
 }
 
+TEST(Planner, TheFightMemoChangesNoPlan) {
+  // memo=0 simulates every fight again; the plans, values and trees must be the same. Each
+  // planner plans twice, so the second search of the memo's planner meets fights it remembers.
+  for (const char* algo : {"mctscd", "mctscd:actions=orders", "negamax", "simulate-retreat"}) {
+    PlannerConfig with, without;
+    with.algorithm = algo;
+    without.algorithm = std::string(algo) + (std::string(algo).find(':') == std::string::npos ? ":" : ",") + "memo=0";
+    with.seed = without.seed = 7;
+    Planner a(test::grid_graph(), with), b(test::grid_graph(), without);
+    for (int call = 0; call < 2; ++call) {
+      const Plan pa = a.plan(skirmish(), SearchBudget::capped(300));
+      const Plan pb = b.plan(skirmish(), SearchBudget::capped(300));
+      ASSERT_EQ(pa.orders.size(), pb.orders.size()) << algo;
+      for (std::size_t i = 0; i < pa.orders.size(); ++i) {
+        EXPECT_EQ(pa.orders[i].order, pb.orders[i].order) << algo;
+        EXPECT_EQ(pa.orders[i].target_region, pb.orders[i].target_region) << algo;
+      }
+      EXPECT_EQ(pa.stats.nodes, pb.stats.nodes) << algo;
+      EXPECT_DOUBLE_EQ(pa.value, pb.value) << algo;
+    }
+  }
+}
+
 TEST(Planner, DeadlineIsHonouredLoosely) {
   for (const char* algo : {"mctscd", "negamax"}) {
     PlannerConfig cfg;
