@@ -52,6 +52,11 @@ struct ScriptPortfolio::Situation {
   RegionId region[kMaxGroups];
   std::uint8_t flags[kMaxGroups];
   float own_pool[kMaxGroups];  ///< own mobile hit points there (points)
+  /// The enemy groups there, as a list through the groups: enemy_head[entry], then
+  /// enemy_next[group] (0xFF ends it), so asking whether a squad can hurt a region's enemies
+  /// does not scan every group.
+  std::uint8_t enemy_head[kMaxGroups];
+  std::uint8_t enemy_next[kMaxGroups];
   // Per-squad memos, filled on first use by goal_of (the scripts of one squad ask the same
   // questions of the same regions): can the squad hurt an enemy there, its strength ratio there.
   mutable std::int8_t hurt[kMaxGroups];  ///< -1 unknown, else 0 / 1
@@ -60,20 +65,33 @@ struct ScriptPortfolio::Situation {
 
 void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) const noexcept {
   out.n = 0;
-  for (const Group& g : s.groups()) {
+  // Region -> entry through a small open-addressed table (at most kMaxGroups regions, so it is
+  // at most half full): a linear search of the entries per group was 3 % of a search's
+  // instructions.
+  constexpr unsigned kSlots = 2 * kMaxGroups;
+  static_assert(kSlots == 256, "an 8-bit hash");
+  std::uint8_t slot[kSlots];
+  std::memset(slot, 0xFF, sizeof slot);
+  for (int i = 0; i < s.size(); ++i) {
+    const Group& g = s.group(i);
     if (g.count == 0) continue;
-    int k = 0;
-    while (k < out.n && out.region[k] != g.region) ++k;
+    unsigned h = (static_cast<unsigned>(g.region) * 0x9E3779B1u) >> 24;
+    while (slot[h] != 0xFF && out.region[slot[h]] != g.region) h = (h + 1) & (kSlots - 1);
+    const int k = slot[h] == 0xFF ? out.n : slot[h];
     if (k == out.n) {
+      slot[h] = static_cast<std::uint8_t>(k);
       out.region[k] = g.region;
       out.flags[k] = 0;
       out.own_pool[k] = 0;
       out.hurt[k] = -1;
       out.ratio[k] = std::numeric_limits<double>::quiet_NaN();
+      out.enemy_head[k] = 0xFF;
       ++out.n;
     }
     if (g.player != p) {
       out.flags[k] |= Situation::kEnemy;
+      out.enemy_next[i] = out.enemy_head[k];
+      out.enemy_head[k] = static_cast<std::uint8_t>(i);
     } else if (g.is_building()) {
       out.flags[k] |= Situation::kOwnBuilding;
     } else {
@@ -192,8 +210,8 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
     if (!(sit.flags[k] & Situation::kEnemy)) return false;
     if (sit.hurt[k] >= 0) return sit.hurt[k] > 0;
     bool hurt = false;
-    for (const Group& e : s.groups()) {
-      if (e.region != sit.region[k] || e.player == q.player) continue;
+    for (int ei = sit.enemy_head[k]; ei != 0xFF; ei = sit.enemy_next[ei]) {
+      const Group& e = s.group(ei);
       for (int m = 0; m < q.n && !hurt; ++m) {
         const Group& g = s.group(q.members[m]);
         hurt = model_->damage().dpf(g.player, g.type, e.type) > 0;
