@@ -3,8 +3,8 @@
 //
 // Why: every search iteration starts again from the root, so the fights under way there and in
 // the first decisions below it are built, predicted and stepped the same way hundreds of times
-// per call: on the benchmark states 85–90 % of the fight-length predictions of a 1,000-iteration
-// search repeat an earlier one (docs/benchmarks.md). The combat model is a pure function of the
+// per call: on the two benchmark states 85–88 % of the fight-length predictions of a
+// 1,000-iteration search repeat an earlier one (docs/benchmarks.md, round 4). The combat model is a pure function of the
 // fight as the forward model builds it and of the forward model's fixed tables and rules, so
 // an answer once computed can be reused.
 //
@@ -21,8 +21,8 @@
 // The tables are thread_local: the forward model is immutable and shared by all search threads,
 // so the memo cannot live in it, and one table per thread needs no lock and shares no cache
 // line. Fixed arrays, zero-initialised: nothing is allocated (256 KiB of thread-local storage
-// per thread that plays fights; 2,048 entries per table: a quarter as many lost a third of the
-// hits on the benchmark state, docs/benchmarks.md).
+// per thread that plays fights; 2,048 entries per table: with 1,024 / 512 the memo answered 44 %
+// of the lookups on the benchmark state instead of 57 %, docs/benchmarks.md).
 #pragma once
 
 #include <cstdint>

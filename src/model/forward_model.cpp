@@ -281,30 +281,32 @@ CombatResult ForwardModel::resolve_combat(GameState& s, RegionId r, float frames
 void ForwardModel::play_fight(GameState& s, CombatInput& in, float frames) const noexcept {
   using detail::FightMemo;
   const std::uint64_t key = memo_id_ ? FightMemo::key(memo_id_, s, in, frames) : 0;
-  if (key && FightMemo::local().recall_outcome(key, in)) {
+  FightMemo* memo = key ? &FightMemo::local() : nullptr;  // one thread-local lookup per fight
+  if (memo && memo->recall_outcome(key, in)) {
     write_back(s, in);
     return;
   }
   std::int16_t built[2][FightMemo::kMaxCombatants];
-  if (key)
+  if (memo)
     for (int side = 0; side < 2; ++side)
       for (int k = 0; k < in.n[side]; ++k) built[side][k] = in.side[side][k].group;
   combat_->prepare(in);
   served_delays(s, in);
   combat_->simulate(in, frames);
-  if (key) FightMemo::local().store_outcome(key, built, in);
+  if (memo) memo->store_outcome(key, built, in);
   write_back(s, in);
 }
 
 float ForwardModel::fight_length(const GameState& s, CombatInput& in) const noexcept {
   using detail::FightMemo;
   const std::uint64_t key = memo_id_ ? FightMemo::key(memo_id_, s, in, FightMemo::kLengthTag) : 0;
+  FightMemo* memo = key ? &FightMemo::local() : nullptr;
   float len = 0;
-  if (key && FightMemo::local().find_length(key, len)) return len;
+  if (memo && memo->find_length(key, len)) return len;
   combat_->prepare(in);
   served_delays(s, in);
   len = combat_->predict_length(in);
-  if (key) FightMemo::local().store_length(key, len);
+  if (memo) memo->store_length(key, len);
   return len;
 }
 
