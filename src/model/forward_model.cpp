@@ -421,9 +421,10 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
   RegionId regions[kMaxGroups];
   CombatInput in;  // built once per call (not zeroed), refilled per fight
   // Each step lists the regions that hold groups, and their groups by index: a direct map from
-  // region to slot (reset after each step for the slots used), not a search per group.
-  std::uint8_t slot_of_region[kMaxRegions];
-  std::memset(slot_of_region, 0xFF, sizeof slot_of_region);
+  // region to slot + 1, not a search per group. The map is per thread, zero-initialised, and
+  // all zero between steps (each step resets the entries it used), so no call clears its 1 KiB
+  // (that was 1 % of a search's instructions).
+  static thread_local std::uint8_t slot_of_region[kMaxRegions];
   for (int guard = 0; guard < 100000; ++guard) {
     // One pass: is the game over, is anyone ready, and when is the next event.
     const Frame now = s.frame();
@@ -453,8 +454,9 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
     std::uint8_t present[kMaxGroups], slot_of[kMaxGroups], count[kMaxGroups], first[kMaxGroups], members[kMaxGroups];
     for (int i = 0; i < s.size(); ++i) {
       const Group& g = s.group(i);
-      std::uint8_t& k = slot_of_region[g.region];
-      if (k == 0xFF) k = static_cast<std::uint8_t>(nr), regions[nr] = g.region, present[nr] = 0, count[nr++] = 0;
+      std::uint8_t& entry = slot_of_region[g.region];
+      if (entry == 0) entry = static_cast<std::uint8_t>(nr + 1), regions[nr] = g.region, present[nr] = 0, count[nr++] = 0;
+      const int k = entry - 1;
       present[k] |= static_cast<std::uint8_t>(1u << index_of(g.player));
       ++count[k];
       slot_of[i] = k;
@@ -465,7 +467,7 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
       for (int k = 0; k < nr; ++k) fill[k] = first[k];
       for (int i = 0; i < s.size(); ++i) members[fill[slot_of[i]]++] = static_cast<std::uint8_t>(i);
     }
-    for (int k = 0; k < nr; ++k) slot_of_region[regions[k]] = 0xFF;
+    for (int k = 0; k < nr; ++k) slot_of_region[regions[k]] = 0;
     bool deaths = false;
     std::uint8_t fought[kMaxGroups];  // fought[k]: region k fought this step
     for (int k = 0; k < nr && dt > 0; ++k) {

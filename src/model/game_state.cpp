@@ -1,6 +1,9 @@
 #include "staralgo/model/game_state.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstring>
 #include <tuple>
 
 namespace staralgo::model {
@@ -32,10 +35,33 @@ int GameState::unit_count(Player p) const noexcept {
 }
 
 namespace {
-// What two groups must share to merge, packed so the quadratic pass compares one word.
+// What two groups must share to merge — type, player, order, region, target — as one word:
+// the group's first eight bytes hold exactly these and the flags, so the key is that word
+// with the flags' byte masked out (one load, not five fields shifted together). Keys are only
+// compared for equality and hashed for the filter below, so the byte order does not matter.
+static_assert(offsetof(Group, type) < 8 && offsetof(Group, player) < 8 && offsetof(Group, order) < 8 &&
+                  offsetof(Group, flags) < 8 && offsetof(Group, region) < 8 && offsetof(Group, target) < 8 &&
+                  offsetof(Group, count) == 8,
+              "merge_key reads these fields, and only these, as the group's first word");
+struct GroupWords {
+  std::uint64_t word[3];
+};
+static_assert(sizeof(GroupWords) == sizeof(Group));
+constexpr std::uint64_t flags_mask() noexcept {
+  Group g{};
+  g.type = 0;
+  g.player = static_cast<Player>(0);
+  g.order = static_cast<Order>(0);
+  g.flags = 0xFF;
+  g.region = g.target = 0;
+  return std::bit_cast<GroupWords>(g).word[0];
+}
+constexpr std::uint64_t kKeyMask = ~flags_mask();
+
 std::uint64_t merge_key(const Group& g) noexcept {
-  return static_cast<std::uint64_t>(g.type) | static_cast<std::uint64_t>(g.player) << 8 | static_cast<std::uint64_t>(g.order) << 16 |
-         static_cast<std::uint64_t>(g.region) << 24 | static_cast<std::uint64_t>(g.target) << 40;
+  std::uint64_t w;
+  std::memcpy(&w, &g, sizeof w);
+  return w & kKeyMask;
 }
 }  // namespace
 
@@ -50,7 +76,9 @@ void GameState::merge_groups() noexcept {
   for (int i = 0; i < size_; ++i) {
     keys[i] = merge_key(groups_[i]);
     const std::uint64_t end = groups_[i].end <= frame_ ? 0xFFFFFFFFull : static_cast<std::uint32_t>(groups_[i].end);
-    const std::uint64_t h = ((keys[i] ^ end << 7) * 0x9E3779B97F4A7C15ull) >> 54;  // 10 bits
+    std::uint64_t x = keys[i] ^ end << 7;
+    x ^= x >> 29;  // the region and target sit in the top half: fold them down before the multiply
+    const std::uint64_t h = (x * 0x9E3779B97F4A7C15ull) >> 54;  // 10 bits
     std::uint64_t& word = seen[h >> 6];
     const std::uint64_t bit = 1ull << (h & 63);
     candidates |= (word & bit) != 0;

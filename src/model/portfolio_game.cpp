@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "staralgo/core/error.h"
 #include "staralgo/core/scratch.h"
@@ -18,6 +19,8 @@ void PortfolioParams::validate() const {
     throw InvalidArgument(fmt::format("PortfolioParams.stability_margin = {}: must be in [0, 2]", stability_margin));
   if (!(stability >= 0 && stability <= 10))
     throw InvalidArgument(fmt::format("PortfolioParams.stability = {}: must be in [0, 10]", stability));
+  if (!(playout_noise >= 0 && playout_noise <= 0.5))
+    throw InvalidArgument(fmt::format("PortfolioParams.playout_noise = {}: must be in [0, 0.5]", playout_noise));
 }
 
 PortfolioGame::PortfolioGame(const ForwardModel& model, const Evaluation& eval, PortfolioParams params)
@@ -75,7 +78,32 @@ void PortfolioGame::sample_policy(const State& s, const Moves& m, Rng& rng, Move
   sample_uniform(m, rng, out);
 }
 
+void PortfolioGame::perturb_fights(State& s, Moves& buf, Rng& rng) const noexcept {
+  const Frame now = s.frame();
+  const Frame elapsed = now - buf.noise_frame;
+  buf.noise_frame = now;
+  if (elapsed <= 0) return;
+  // One factor of variance a^2 / 3 per 24 frames, summed over the frames elapsed (capped at the
+  // longest fight an Attack order covers), and the factor kept away from 0.
+  const double a = params_.playout_noise * std::sqrt(std::min<double>(elapsed, model().params().max_attack_frames) / 24.0);
+  // Contact asked once per region (a state's groups stand in few regions).
+  RegionId asked[kMaxGroups];
+  bool fighting[kMaxGroups];
+  int n_asked = 0;
+  for (Group& g : s.groups()) {
+    if (g.count == 0) continue;
+    int k = 0;
+    while (k < n_asked && asked[k] != g.region) ++k;
+    if (k == n_asked) asked[n_asked] = g.region, fighting[n_asked++] = model().in_contact(s, g.region);
+    if (!fighting[k]) continue;
+    const double f = std::clamp(1.0 + a * (2.0 * rng.uniform() - 1.0), 0.25, 1.75);
+    const HitPoints max_pool = model().catalog().type(g.type).max_pool() * kHpOne;
+    g.hp = std::clamp<HitPoints>(static_cast<HitPoints>(std::lround(g.hp * f)), 1, std::max<HitPoints>(1, max_pool));
+  }
+}
+
 void PortfolioGame::playout_step(State& s, Player p, Moves& buf, Rng& rng) const noexcept {
+  if (params_.playout_noise > 0) perturb_fights(s, buf, rng);
   buf.player = p;
   portfolio_.next_squad(s, p, buf.squad);
   if (buf.squad.n == 0) {

@@ -101,10 +101,6 @@ void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) co
   }
 }
 
-float ScriptPortfolio::distance(bool flyer, RegionId a, RegionId b) const noexcept {
-  return flyer ? model_->graph().air_distance(a, b) : model_->graph().ground_distance(a, b);
-}
-
 namespace {
 // Ready groups of `p` clustered by (region, flyer), with their summed hit points.
 struct Clusters {
@@ -130,19 +126,36 @@ int ScriptPortfolio::ready_squads(const GameState& s, Player p) noexcept { retur
 void ScriptPortfolio::next_squad(const GameState& s, Player p, Squad& out) const noexcept {
   out.player = p;
   out.n = 0;
-  // The cluster with the most hit points decides first.
-  const Clusters c(s, p);
+  // The cluster with the most hit points decides first (the first such on ties). One pass
+  // builds the clusters and each one's members as a list in index order.
+  RegionId region[kMaxGroups];
+  bool flyer[kMaxGroups];
+  double pool[kMaxGroups];
+  std::uint8_t head[kMaxGroups], tail[kMaxGroups], next[kMaxGroups];
+  int n = 0;
   const Frame now = s.frame();
-  int best = -1;
-  for (int k = 0; k < c.n; ++k)
-    if (best < 0 || c.pool[k] > c.pool[best]) best = k;
-  if (best < 0) return;
-  out.region = c.region[best];
-  out.flyer = c.flyer[best];
   for (int i = 0; i < s.size(); ++i) {
     const Group& g = s.group(i);
-    if (g.player == p && !g.is_building() && g.end <= now && g.count > 0 && g.region == out.region && g.is_flyer() == out.flyer)
-      out.members[out.n++] = static_cast<std::int16_t>(i);
+    if (g.player != p || g.is_building() || g.end > now || g.count == 0) continue;
+    int k = 0;
+    while (k < n && !(region[k] == g.region && flyer[k] == g.is_flyer())) ++k;
+    if (k == n) {
+      region[n] = g.region, flyer[n] = g.is_flyer(), pool[n] = 0, head[n] = static_cast<std::uint8_t>(i), ++n;
+    } else {
+      next[tail[k]] = static_cast<std::uint8_t>(i);
+    }
+    tail[k] = static_cast<std::uint8_t>(i);
+    pool[k] += hp_to_points(g.hp) * g.count;
+  }
+  int best = -1;
+  for (int k = 0; k < n; ++k)
+    if (best < 0 || pool[k] > pool[best]) best = k;
+  if (best < 0) return;
+  out.region = region[best];
+  out.flyer = flyer[best];
+  for (int i = head[best];; i = next[i]) {
+    out.members[out.n++] = static_cast<std::int16_t>(i);
+    if (i == tail[best]) break;
   }
 }
 
@@ -196,12 +209,13 @@ double ScriptPortfolio::ratio_at(const GameState& s, const Squad& q, RegionId r)
 
 RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q, const Situation& sit, bool& fight) const noexcept {
   fight = true;
+  const float* from_here = model_->graph().distances_from(q.flyer, q.region);
   auto nearest = [&](auto&& accept) {
     RegionId best = kNoRegion;
     float best_d = kUnreachable;
     for (int k = 0; k < sit.n; ++k) {
       if (!accept(k)) continue;
-      const float d = distance(q.flyer, q.region, sit.region[k]);
+      const float d = from_here[sit.region[k]];
       if (d < best_d || (d == best_d && best != kNoRegion && sit.region[k] < best)) best_d = d, best = sit.region[k];
     }
     return best;
@@ -250,7 +264,7 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
       for (int k = 0; k < sit.n; ++k) {
         total += static_cast<double>(sit.own_pool[k]);
         if ((sit.flags[k] & Situation::kOwnMobile) && !(sit.flags[k] & Situation::kEnemy) &&
-            distance(q.flyer, q.region, sit.region[k]) < kUnreachable && (best < 0 || sit.own_pool[k] > sit.own_pool[best]))
+            from_here[sit.region[k]] < kUnreachable && (best < 0 || sit.own_pool[k] > sit.own_pool[best]))
           best = k;
       }
       if (best < 0) return q.region;
@@ -320,9 +334,11 @@ RegionId ScriptPortfolio::step_towards(bool flyer, RegionId from, RegionId goal)
   const auto nb = flyer ? graph.air_neighbours(from) : graph.neighbours(from);
   const std::size_t moves = std::min<std::size_t>(nb.size(), kMaxActionsPerGroup - 1);  // legal_actions' cap
   RegionId best = kNoRegion;
-  float best_d = distance(flyer, from, goal);
+  // Distances are symmetric: the goal's row gives every neighbour's distance to it.
+  const float* to_goal = graph.distances_from(flyer, goal);
+  float best_d = to_goal[from];
   for (std::size_t i = 0; i < moves; ++i) {
-    const float d = distance(flyer, nb[i], goal);
+    const float d = to_goal[nb[i]];
     if (d < best_d) best_d = d, best = nb[i];
   }
   return best;

@@ -101,6 +101,8 @@ const ParamSchema<Settings>& schema() {
                    {{"both", false}, {"min", true}}, [](Settings& x) -> auto& { return x.minimax_min_only; });
     t.number("quiet", 0, 86400, "quiet extension: frames a playout goes on while nothing has happened at the horizon (0: off)",
              [](Settings& x) -> auto& { return x.engine.quiet_extension_frames; });
+    t.number("leaf_frames", 0, 86400, "leaf-relative playouts: a playout runs this many frames past its leaf, not to the horizon (0: off)",
+             [](Settings& x) -> auto& { return x.engine.leaf_playout_frames; });
     t.number("quiet_max", 0, 86400, "quiet extension: no playout runs more than this many frames past the root",
              [](Settings& x) -> auto& { return x.engine.quiet_max_frames; });
     t.number("quiet_eps", 0, 1, "quiet extension: a value within this of the root's counts as nothing happened",
@@ -111,6 +113,8 @@ const ParamSchema<Settings>& schema() {
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     t.number("line_visits", 1, 1000000, "scripts: visits a later squad's node needs for the squad to take the line's move (else it keeps its script)",
              [](Settings& x) -> auto& { return x.line_visits; });
+    t.number("noise", 0, 0.5, "playouts: fights are uncertain, each fighting group's pool scaled by 1 + U(-a, a) per second of fighting (0: exact)",
+             [](Settings& x) -> auto& { return x.portfolio.playout_noise; });
     t.flag("line_stability", "scripts: a later squad of the line, too, leaves its script only for a clearly better option",
            [](Settings& x) -> auto& { return x.line_stability; });
     t.flag("per_squad", "scripts: one search per squad with its share of the budget", [](Settings& x) -> auto& { return x.per_squad; });

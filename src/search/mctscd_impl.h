@@ -328,11 +328,12 @@ struct Mctscd<G>::Impl {
       ws.playout_rng.reseed(ws.salt, (static_cast<std::uint64_t>(n.depth) << 32) | n.visits.load(std::memory_order_relaxed));
       rng = &ws.playout_rng;
     }
+    const Frame end = params.leaf_playout_frames > 0 ? frame_add(game.frame(s), params.leaf_playout_frames) : limit_frame;
     // The stopper decides when the clock is actually read (worker 0 keeps the time).
-    if (!play_out(game, s, ws.moves, ws.move, *rng, limit_frame, params.informed_playouts, [&] { return stopper.check(w == 0); }))
+    if (!play_out(game, s, ws.moves, ws.move, *rng, end, params.informed_playouts, [&] { return stopper.check(w == 0); }))
       return false;
     // Quiet extension: nothing happened by the horizon; play on until something does.
-    for (Frame limit = limit_frame; params.quiet_extension_frames > 0 && limit < quiet_limit && game.frame(s) >= limit &&
+    for (Frame limit = end; params.quiet_extension_frames > 0 && limit < quiet_limit && game.frame(s) >= limit &&
                                     std::abs(game.value(s) - root_value) <= params.quiet_epsilon;) {
       limit = std::min(quiet_limit, frame_add(limit, params.quiet_extension_frames));
       if (!play_out(game, s, ws.moves, ws.move, *rng, limit, params.informed_playouts, [&] { return stopper.check(w == 0); }))

@@ -25,6 +25,8 @@ void MctscdParams::validate() const {
   if (minimax_visits < 1 || minimax_visits > 1000000) bad("minimax_visits", minimax_visits, "must be in 1..1000000");
   if (quiet_extension_frames < 0 || quiet_extension_frames > 86400)
     bad("quiet_extension_frames", quiet_extension_frames, "must be in 0..86400");
+  if (leaf_playout_frames < 0 || leaf_playout_frames > 86400)
+    bad("leaf_playout_frames", leaf_playout_frames, "must be in 0..86400");
   if (quiet_max_frames < 0 || quiet_max_frames > 86400) bad("quiet_max_frames", quiet_max_frames, "must be in 0..86400");
   if (!(quiet_epsilon >= 0 && quiet_epsilon <= 1)) bad("quiet_epsilon", quiet_epsilon, "must be in [0, 1]");
   if (memory_cap_bytes < (std::size_t{1} << 20)) bad("memory_cap_bytes", memory_cap_bytes, "must be at least 1 MiB");

@@ -229,6 +229,57 @@ TEST(PortfolioGame, LongMovesMakePlayoutsOfFewerDecisions) {
   EXPECT_LT(long_walks, short_walks * 9 / 10) << long_walks << " vs " << short_walks;
 }
 
+TEST(PortfolioGame, PlayoutNoiseScalesOnlyFightingPoolsByTheTimeElapsed) {
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  PortfolioParams pp;
+  pp.playout_noise = 0.1;
+  PortfolioGame game(*f.fm, eval, pp);
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Marine", 10, 1);
+  f.add(s, Player::kMin, "Zerg_Zergling", 10, 1);   // a fight in region 1
+  f.add(s, Player::kMax, "Terran_Marine", 10, 5);   // nobody to fight in 5
+  f.fm->normalize_root(s);
+  for (Group& g : s.groups()) g.hp /= 2;  // wounded: a draw up is not cut at full health
+  const GameState before = s;
+  SquadChoices buf;
+  Rng rng(7, 0);
+  buf.noise_frame = s.frame() + 100;  // a later frame (the previous playout's end): nothing drawn
+  game.perturb_fights(s, buf, rng);
+  EXPECT_EQ(s.hash(), before.hash());
+  EXPECT_EQ(buf.noise_frame, s.frame());
+  double spread_short = 0, spread_long = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    for (const Frame elapsed : {24, 24 * 16}) {
+      GameState t = before;
+      buf.noise_frame = t.frame() - elapsed;
+      game.perturb_fights(t, buf, rng);
+      for (int i = 0; i < t.size(); ++i) {
+        const Group& g = t.group(i);
+        const HitPoints max_pool = f.fm->catalog().type(g.type).max_pool() * kHpOne;
+        EXPECT_GE(g.hp, 1);
+        EXPECT_LE(g.hp, max_pool);
+        if (g.region == 5) {
+          EXPECT_EQ(g.hp, before.group(i).hp) << "not fighting: untouched";
+        }
+        const double f_hp = static_cast<double>(g.hp) / before.group(i).hp;
+        if (g.region == 1) (elapsed == 24 ? spread_short : spread_long) += std::abs(1.0 - f_hp) / 2;
+      }
+    }
+  }
+  // A second's draw moves a fighting pool by 5 % on average (|U(-0.1, 0.1)|); sixteen seconds'
+  // by four times as much (sqrt(16)), less where the factor is cut at 0.25 and 1.75.
+  EXPECT_GT(spread_short / 200, 0.03);
+  EXPECT_LT(spread_short / 200, 0.07);
+  EXPECT_GT(spread_long, 2.5 * spread_short);
+  // Off by default, and bounded.
+  EXPECT_EQ(PortfolioParams{}.playout_noise, 0.0);
+  pp.playout_noise = 0.6;
+  EXPECT_THROW(pp.validate(), InvalidArgument);
+  pp.playout_noise = std::nan("");
+  EXPECT_THROW(pp.validate(), InvalidArgument);
+}
+
 TEST(SquadScripts, StrengthRatioFavoursTheLargerArmy) {
   ModelFixture f;
   ScriptPortfolio p(*f.fm);

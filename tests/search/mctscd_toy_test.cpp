@@ -318,6 +318,31 @@ TEST(MctscdToy, AQuietExtensionValuesAChoiceByConsequencesPastTheHorizon) {
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(std::abs(ext.children[k].mean), 0.5, 1e-9);
 }
 
+TEST(MctscdToy, LeafRelativePlayoutsRunPastTheHorizonFromTheirLeaf) {
+  const test::TwoPickGame g(late_rules());
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;
+  p.horizon_frames = 400;
+  p.discount_per_10_frames = 1.0;
+  p.final_choice = FinalChoice::kBestMean;
+  // Both picks made, nothing is left to decide: the tree settles each child at the horizon
+  // (frame 400), so playouts from there end at 900, before the consequence shows.
+  p.leaf_playout_frames = 500;
+  const auto short_leaf = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(20), ex);
+  ASSERT_EQ(short_leaf.n_children, 2);
+  EXPECT_EQ(short_leaf.children[0].mean, 0.0);
+  EXPECT_EQ(short_leaf.children[1].mean, 0.0);
+  p.leaf_playout_frames = 700;  // to 1,100: past frame 1,000 although the horizon is 400
+  const auto leaf = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(20), ex);
+  ASSERT_EQ(leaf.n_children, 2);
+  EXPECT_EQ(leaf.move.pick, 2);
+  EXPECT_NEAR(leaf.value, 0.5, 1e-9);
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(std::abs(leaf.children[k].mean), 0.5, 1e-9);
+  p.leaf_playout_frames = -1;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+}
+
 TEST(MctscdToy, TheLineReportsEachMoveBesideTheDefaultSibling) {
   // Two picks of kMax at the root frame (two squads): the second's default (most_probable,
   // pick 1) is worth 0.2, its pick 2 0.25, pick 3 -0.5, whatever the first pick.

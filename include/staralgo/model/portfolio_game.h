@@ -28,6 +28,10 @@ struct SquadChoices {
   int n = 0;
   ScriptOption option[kScriptCount];
   Action actions[kScriptCount * kMaxGroups];  ///< option o, member m at [o * squad.n + m]
+  /// Playouts with fight noise (PortfolioParams::playout_noise): the frame of the last draw.
+  /// A playout's first decision finds a later frame here (the previous playout's) and draws
+  /// nothing; each later one draws for the frames since.
+  Frame noise_frame = 0;
 };
 
 /// One squad's pick.
@@ -85,6 +89,14 @@ struct PortfolioParams {
   /// stopping at the first region with enemies or at the goal. Fewer decisions per playout;
   /// an enemy that walks into a region the squad is crossing is not met on the way.
   bool long_moves = false;
+  /// Playouts: fights are uncertain (0: off). At each playout decision every group in a region
+  /// in contact has its pool scaled by 1 + U(-a, a), a = playout_noise * sqrt(frames since the
+  /// last draw / 24) — the variance of one U(-playout_noise, playout_noise) factor per second
+  /// of fighting, as a bot's fights differ from any prediction. The tree's own steps stay
+  /// exact; playouts then sample how a fight may go, so an attack that wins only when the
+  /// prediction is exact is valued as the gamble it is. Only the playout fast path
+  /// (playout_step) draws: a deterministic search (Negamax's leaf playouts) is not affected.
+  double playout_noise = 0.0;
   void validate() const;
 };
 
@@ -116,6 +128,8 @@ class PortfolioGame {
   /// keeps its script with probability `keep` — only that script is evaluated — else draws one
   /// of all the options uniformly. The same distribution as moves() + sample_policy().
   void playout_step(State& s, Player p, Moves& buf, Rng& rng) const noexcept;
+  /// playout_noise's draw for the frames since buf.noise_frame (see there); public for tests.
+  void perturb_fights(State& s, Moves& buf, Rng& rng) const noexcept;
   /// The squad's current script when it is offered, else hold.
   void most_probable(const State& s, const Moves& m, Move& out) const noexcept;
   /// The same draws from a node's stored summary of `m` (search/game.h, HasChoiceSummary).

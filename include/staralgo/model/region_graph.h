@@ -98,6 +98,11 @@ class RegionGraph {
   float ground_distance(RegionId a, RegionId b) const noexcept { return ground_[a * size() + b]; }
   /// Straight-line px between region centres.
   float air_distance(RegionId a, RegionId b) const noexcept { return air_[a * size() + b]; }
+  /// Row `a` of the ground (or air) distances: row[b] is ground_distance(a, b) (air_distance).
+  /// For loops that measure from one region to many.
+  const float* distances_from(bool air, RegionId a) const noexcept {
+    return (air ? air_.data() : ground_.data()) + static_cast<std::size_t>(a) * size();
+  }
   /// The region whose centre is nearest to `p` (a bot without a tile->region map can use this;
   /// map analysis provides the exact cell map).
   RegionId nearest_region(Position p) const noexcept;

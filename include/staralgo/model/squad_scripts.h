@@ -108,7 +108,6 @@ class ScriptPortfolio {
   struct MemberFacts;
   Action member_action(const GameState& s, int g, bool fight, RegionId goal, MemberFacts& facts) const noexcept;
   void situation(const GameState& s, Player p, Situation& out) const noexcept;
-  float distance(bool flyer, RegionId a, RegionId b) const noexcept;
   /// The neighbour of `from` (by movement class, within legal_actions' cap) nearest `goal`, or
   /// kNoRegion when none is nearer than `from`.
   RegionId step_towards(bool flyer, RegionId from, RegionId goal) const noexcept;

@@ -86,6 +86,11 @@ struct MctscdParams {
   /// decision whose consequences all lie past the horizon is then valued by them, not by a
   /// flat value that leaves the choice to noise.
   Frame quiet_extension_frames = 0;
+  /// Leaf-relative playouts (0: off): a playout runs this many frames past the frame of the
+  /// leaf it starts from, instead of to the horizon; the tree itself still ends at the horizon.
+  /// Every line is then valued the same time after its last searched decision (as Negamax
+  /// values its leaves), not the later decisions of a line by ever shorter playouts.
+  Frame leaf_playout_frames = 0;
   Frame quiet_max_frames = 2880;
   double quiet_epsilon = 0.002;
   /// Throws InvalidArgument naming the bad field.
