@@ -118,11 +118,13 @@ TEST(MctscdToy, DeadlineIsHonouredLoosely) {
     Mctscd<ToyGame> mcts(g, p);
     auto ex = sched::make_executor(2);
     const auto t0 = now_ns();
-    const auto r = mcts.search(pile(40), SearchBudget::millis(20), *ex);
+    // 100 ms, not less: on a saturated machine (a sanitizer build beside this one) a worker
+    // was once not scheduled within 20 ms and the search rightly stopped with no iteration.
+    const auto r = mcts.search(pile(40), SearchBudget::millis(100), *ex);
     const double ms = (now_ns() - t0) / 1e6;
     EXPECT_TRUE(r.has_move);
     EXPECT_GT(r.stats.iterations, 0u);
-    EXPECT_LT(ms, 20 + 500);  // generous: this machine is shared
+    EXPECT_LT(ms, 100 + 1000);  // generous: this machine is shared (bench/ measures the overrun)
   }
 }
 

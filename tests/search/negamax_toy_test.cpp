@@ -75,7 +75,7 @@ TEST(NegamaxToy, NodeCappedRunsAreDeterministicAndReturnALegalMove) {
 TEST(NegamaxToy, DeadlineStopReturnsALegalMove) {
   const ToyGame g;
   Negamax<ToyGame> nm(g, base(100));
-  const auto r = nm.search(pile(60), SearchBudget::millis(5));
+  const auto r = nm.search(pile(60), SearchBudget::millis(50));  // enough for depth 1 on a loaded machine
   ASSERT_TRUE(r.has_move);
   EXPECT_GE(r.move.take, 1);
   EXPECT_GT(r.depth, 0);

@@ -44,6 +44,14 @@ class DamageTable {
     if (a < 0 || t < 0) return 0.0f;
     return dpf_[index_of(attacker_player)][static_cast<std::size_t>(a) * n_ + t];
   }
+  /// For loops over many targets: row[dense_index(target)] == dpf(p, attacker, target) for every
+  /// target with dense_index(target) >= 0 (dpf is 0 for the others); nullptr when the attacker
+  /// is not in the table (it hits nothing).
+  const float* dpf_row(Player attacker_player, UnitTypeId attacker) const noexcept {
+    const int a = dense_[attacker];
+    return a < 0 ? nullptr : dpf_[index_of(attacker_player)].data() + static_cast<std::size_t>(a) * n_;
+  }
+  int dense_index(UnitTypeId type) const noexcept { return dense_[type]; }
   /// The weapon `attacker` uses against `target` (nullptr when none).
   const Weapon* weapon(UnitTypeId attacker, UnitTypeId target) const noexcept;
   /// Weapon range in px against that target (0 when none), with range upgrades of the player.
