@@ -68,7 +68,10 @@ class Planner {
   /// with no squads gives an empty plan; one with no enemies gives hold orders. When every
   /// squad is under way there is nothing to decide: the plan keeps their orders and the call
   /// returns at once — unless MCTSCD's `ponder=1` spends the budget searching ahead for the
-  /// next decision.
+  /// next decision. The budget is kept even when the host starves the search: a deadline that
+  /// passes before the first iteration ends gives the algorithm's default plan (over scripts:
+  /// every squad keeps its script, hold when it has none) with `stats.iterations` 0, not a late
+  /// one.
   Plan plan(const Snapshot& snapshot, const SearchBudget& budget);
 
   /// Starts searching `snapshot` in the background; returns at once. Thread: the bot's.
