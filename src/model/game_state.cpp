@@ -48,12 +48,9 @@ struct GroupWords {
 };
 static_assert(sizeof(GroupWords) == sizeof(Group));
 constexpr std::uint64_t flags_mask() noexcept {
-  Group g{};
-  g.type = 0;
-  g.player = static_cast<Player>(0);
+  Group g{};  // every field 0 by default but the order (Idle)
   g.order = static_cast<Order>(0);
   g.flags = 0xFF;
-  g.region = g.target = 0;
   return std::bit_cast<GroupWords>(g).word[0];
 }
 constexpr std::uint64_t kKeyMask = ~flags_mask();

@@ -102,19 +102,24 @@ void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) co
 }
 
 namespace {
-// Ready groups of `p` clustered by (region, flyer), with their summed hit points.
+// Ready groups of `p` clustered by (region, flyer), with their summed hit points and their
+// members as a list in index order (head, then next[], up to tail), built in one pass.
 struct Clusters {
   RegionId region[kMaxGroups];
   bool flyer[kMaxGroups];
   double pool[kMaxGroups];
+  std::uint8_t head[kMaxGroups], tail[kMaxGroups], next[kMaxGroups];
   int n = 0;
   Clusters(const GameState& s, Player p) noexcept {
     const Frame now = s.frame();
-    for (const Group& g : s.groups()) {
+    for (int i = 0; i < s.size(); ++i) {
+      const Group& g = s.group(i);
       if (g.player != p || g.is_building() || g.end > now || g.count == 0) continue;
       int k = 0;
       while (k < n && !(region[k] == g.region && flyer[k] == g.is_flyer())) ++k;
-      if (k == n) region[n] = g.region, flyer[n] = g.is_flyer(), pool[n++] = 0;
+      if (k == n) region[n] = g.region, flyer[n] = g.is_flyer(), pool[n] = 0, head[n] = static_cast<std::uint8_t>(i), ++n;
+      else next[tail[k]] = static_cast<std::uint8_t>(i);
+      tail[k] = static_cast<std::uint8_t>(i);
       pool[k] += hp_to_points(g.hp) * g.count;
     }
   }
@@ -126,36 +131,17 @@ int ScriptPortfolio::ready_squads(const GameState& s, Player p) noexcept { retur
 void ScriptPortfolio::next_squad(const GameState& s, Player p, Squad& out) const noexcept {
   out.player = p;
   out.n = 0;
-  // The cluster with the most hit points decides first (the first such on ties). One pass
-  // builds the clusters and each one's members as a list in index order.
-  RegionId region[kMaxGroups];
-  bool flyer[kMaxGroups];
-  double pool[kMaxGroups];
-  std::uint8_t head[kMaxGroups], tail[kMaxGroups], next[kMaxGroups];
-  int n = 0;
-  const Frame now = s.frame();
-  for (int i = 0; i < s.size(); ++i) {
-    const Group& g = s.group(i);
-    if (g.player != p || g.is_building() || g.end > now || g.count == 0) continue;
-    int k = 0;
-    while (k < n && !(region[k] == g.region && flyer[k] == g.is_flyer())) ++k;
-    if (k == n) {
-      region[n] = g.region, flyer[n] = g.is_flyer(), pool[n] = 0, head[n] = static_cast<std::uint8_t>(i), ++n;
-    } else {
-      next[tail[k]] = static_cast<std::uint8_t>(i);
-    }
-    tail[k] = static_cast<std::uint8_t>(i);
-    pool[k] += hp_to_points(g.hp) * g.count;
-  }
+  // The cluster with the most hit points decides first (the first such on ties).
+  const Clusters c(s, p);
   int best = -1;
-  for (int k = 0; k < n; ++k)
-    if (best < 0 || pool[k] > pool[best]) best = k;
+  for (int k = 0; k < c.n; ++k)
+    if (best < 0 || c.pool[k] > c.pool[best]) best = k;
   if (best < 0) return;
-  out.region = region[best];
-  out.flyer = flyer[best];
-  for (int i = head[best];; i = next[i]) {
+  out.region = c.region[best];
+  out.flyer = c.flyer[best];
+  for (int i = c.head[best];; i = c.next[i]) {
     out.members[out.n++] = static_cast<std::int16_t>(i);
-    if (i == tail[best]) break;
+    if (i == c.tail[best]) break;
   }
 }
 

@@ -295,14 +295,20 @@ test::TwoPickRules late_rules() {
   return r;
 }
 
-TEST(MctscdToy, AQuietExtensionValuesAChoiceByConsequencesPastTheHorizon) {
-  const test::TwoPickGame g(late_rules());
-  InlineExecutor ex;
+// A 400-frame horizon before late_rules()'s consequence, every move tried, undiscounted means.
+MctscdParams late_params() {
   MctscdParams p = toy_params();
   p.pw_c = 100;
   p.horizon_frames = 400;
   p.discount_per_10_frames = 1.0;
   p.final_choice = FinalChoice::kBestMean;
+  return p;
+}
+
+TEST(MctscdToy, AQuietExtensionValuesAChoiceByConsequencesPastTheHorizon) {
+  const test::TwoPickGame g(late_rules());
+  InlineExecutor ex;
+  MctscdParams p = late_params();
   const auto flat = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(20), ex);
   ASSERT_EQ(flat.n_children, 2);
   // The horizon falls before anything happens: both choices are worth nothing.
@@ -323,11 +329,7 @@ TEST(MctscdToy, AQuietExtensionValuesAChoiceByConsequencesPastTheHorizon) {
 TEST(MctscdToy, LeafRelativePlayoutsRunPastTheHorizonFromTheirLeaf) {
   const test::TwoPickGame g(late_rules());
   InlineExecutor ex;
-  MctscdParams p = toy_params();
-  p.pw_c = 100;
-  p.horizon_frames = 400;
-  p.discount_per_10_frames = 1.0;
-  p.final_choice = FinalChoice::kBestMean;
+  MctscdParams p = late_params();
   // Both picks made, nothing is left to decide: the tree settles each child at the horizon
   // (frame 400), so playouts from there end at 900, before the consequence shows.
   p.leaf_playout_frames = 500;

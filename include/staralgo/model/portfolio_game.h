@@ -28,9 +28,10 @@ struct SquadChoices {
   int n = 0;
   ScriptOption option[kScriptCount];
   Action actions[kScriptCount * kMaxGroups];  ///< option o, member m at [o * squad.n + m]
-  /// Playouts with fight noise (PortfolioParams::playout_noise): the frame of the last draw.
-  /// A playout's first decision finds a later frame here (the previous playout's) and draws
-  /// nothing; each later one draws for the frames since.
+  /// Playouts with fight noise (PortfolioParams::playout_noise): the frame of the last draw;
+  /// each decision draws for the frames since. Kept across playouts (the search has no
+  /// playout-start hook): a playout's first decision usually finds the previous playout's
+  /// later end here and draws nothing, but one starting after it draws for that gap too.
   Frame noise_frame = 0;
 };
 
