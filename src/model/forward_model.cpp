@@ -493,7 +493,8 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
 
     // Completed orders, and units produced now (they are ready: a decision point).
     int nd = 0;
-    bool completed = !production_.empty() && spawn(s, next);
+    const bool spawned = !production_.empty() && spawn(s, next);
+    bool completed = spawned;
     for (Group& g : s.groups()) {
       if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.start + params_.disengage_frames == next &&
           std::find(regions, regions + nd, g.region) == regions + nd)
@@ -517,8 +518,9 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
       for (const Group& g : s.groups()) has_attack |= g.order == Order::kAttack && g.region == regions[k] && g.end > next;
       if (has_attack) schedule_attacks(s, regions[k]);
     }
-    // Groups can only become mergeable when an order completed or a fight changed them.
-    if (completed || deaths) s.merge_groups();
+    // Groups can only become mergeable when an order completed or a fight changed them, and
+    // buildings only when one was produced.
+    if (completed || deaths) s.merge_groups(spawned);
   }
 }
 

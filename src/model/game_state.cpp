@@ -62,16 +62,19 @@ std::uint64_t merge_key(const Group& g) noexcept {
 }
 }  // namespace
 
-void GameState::merge_groups() noexcept {
+void GameState::merge_groups(bool buildings_may_merge) noexcept {
   // Two groups merge only when their keys match and both are ready or both end together; a
   // 1,024-bit filter over (key, end-or-ready) finds in one pass that no two groups can merge —
   // the usual case (33,600 calls for 418 merges per 500 iterations on the benchmark state), where
-  // the quadratic pass below would find nothing.
+  // the quadratic pass below would find nothing. Buildings (all ending never) stay out of it when
+  // they cannot merge: a building whose bit met a mobile group's ran the quadratic pass for
+  // nothing in two of three calls that ran it on fightingspirit-mid.
   std::uint64_t keys[kMaxGroups];
   std::uint64_t seen[16] = {};
   bool candidates = false;
   for (int i = 0; i < size_; ++i) {
     keys[i] = merge_key(groups_[i]);
+    if (!buildings_may_merge && groups_[i].is_building()) continue;
     const std::uint64_t end = groups_[i].end <= frame_ ? 0xFFFFFFFFull : static_cast<std::uint32_t>(groups_[i].end);
     std::uint64_t x = keys[i] ^ end << 7;
     x ^= x >> 29;  // the region and target sit in the top half: fold them down before the multiply

@@ -45,6 +45,29 @@ TEST(GameState, MergeReaveragesHitPoints) {
   EXPECT_EQ(t.size(), 2);
 }
 
+TEST(GameState, BuildingsMergeUnlessTheCallerSaysNoneWasAdded) {
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMin, "Protoss_Photon_Cannon", 1, 4);
+  f.add(s, Player::kMin, "Protoss_Photon_Cannon", 1, 4);
+  f.fm->normalize_root(s);  // the root merges everything, buildings too
+  ASSERT_EQ(s.size(), 1);
+  EXPECT_EQ(s.group(0).count, 2);
+  // After the root, the forward model's steps leave buildings out of the quick test: two
+  // mobile groups still merge, two buildings (which only a production step could add) do not.
+  f.add(s, Player::kMin, "Protoss_Photon_Cannon", 1, 4);
+  GameState t = s;
+  s.merge_groups(false);
+  EXPECT_EQ(s.size(), 2);
+  t.merge_groups(true);
+  EXPECT_EQ(t.size(), 1);
+  f.add(s, Player::kMax, "Terran_Marine", 2, 3);
+  f.add(s, Player::kMax, "Terran_Marine", 3, 3);
+  s.merge_groups(false);
+  ASSERT_EQ(s.size(), 2);  // the marines merged; once the quadratic pass runs, so do the cannons
+  EXPECT_EQ(s.group(1).count, 5);
+}
+
 TEST(ForwardModel, RootIsNormalisedForTheSearchingPlayer) {
   ModelFixture f;
   GameState s;

@@ -95,7 +95,10 @@ class GameState {
   int unit_count(Player p) const noexcept;
   /// Merges groups of equal player, type, region, order and target that are both ready (or end
   /// on the same frame); hit points are re-averaged by count. Keeps the first group's index.
-  void merge_groups() noexcept;
+  /// `buildings_may_merge` false: the caller knows no building was added since the last merge
+  /// (buildings never move or change order, so two of them can only become mergeable when one
+  /// is added), and buildings are left out of the quick test for candidates.
+  void merge_groups(bool buildings_may_merge = true) noexcept;
   /// Sorts groups into a canonical order (player, type, region, order, target, end, hp) so equal
   /// states compare and hash equal regardless of how they were built.
   void canonicalize() noexcept;
