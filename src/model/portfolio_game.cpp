@@ -133,6 +133,13 @@ void PortfolioGame::playout_step(State& s, Player p, Moves& buf, Rng& rng) const
       if (a.order == Order::kMove) a.target = portfolio_.long_move(s, buf.squad.members[k], a.target, mv.option.goal);
     }
   apply(s, buf, mv);
+  // A holding opponent that will hold at each later decision too: no later decision (see
+  // PortfolioParams::steady_holds). Members in contact keep their Attack order and its end.
+  if (kept && p == Player::kMin && current == Script::kHold && params_.steady_holds && params_.keep_opponent >= 1 && !defends(p))
+    for (int k = 0; k < buf.squad.n; ++k) {
+      Group& g = s.group(buf.squad.members[k]);
+      if (g.order == Order::kIdle) g.end = kFrameNever;
+    }
 }
 
 void PortfolioGame::most_probable(const State& s, const Moves& m, Move& out) const noexcept {

@@ -48,6 +48,8 @@ void add_portfolio_keys(ParamSchema<S>& schema, ActionsField actions, PortfolioF
               [portfolio](S& s) -> auto& { return portfolio(s).opponent_defends; });
   schema.flag("long_moves", "playouts: a squad walks on through regions without enemies in one order",
               [portfolio](S& s) -> auto& { return portfolio(s).long_moves; });
+  schema.flag("steady", "playouts: an opponent squad that keeps holding out of contact holds to the end (no later decision; on)",
+              [portfolio](S& s) -> auto& { return portfolio(s).steady_holds; });
   schema.flag("settle", "values are read after the fights under way are played to their end",
               [portfolio](S& s) -> auto& { return portfolio(s).settle_fights; });
   schema.number("raid_margin", 0.1, 100, "raid: our strength must exceed the defenders' by this factor",

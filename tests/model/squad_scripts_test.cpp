@@ -434,6 +434,82 @@ TEST(PortfolioGame, TheChoiceSummaryDrawsWhatTheChoicesDraw) {
 
 // The opponent that answers attacks: in playouts an enemy squad keeping its script defends a
 // base we are in, and holds once the threat is gone.
+// steady_holds: a holding opponent out of contact stays idle to the end of the playout; in
+// contact it still attacks (and decides again when the fight ends); nothing changes where its
+// later decisions could differ (keep_opponent < 1, or an opponent that defends).
+TEST(PortfolioGame, SteadyHoldsDropOnlyTheOpponentsRepeatedHolds) {
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  auto game_with = [&](bool steady, double keep_opponent, bool defends) {
+    PortfolioParams pp;
+    pp.steady_holds = steady;
+    pp.keep_opponent = keep_opponent;
+    pp.opponent_defends = defends;
+    return PortfolioGame(*f.fm, eval, pp);
+  };
+  auto make = [&](RegionId zerglings_at) {
+    GameState s;
+    f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+    f.add(s, Player::kMax, "Terran_Marine", 2, 9);
+    f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+    f.add(s, Player::kMin, "Zerg_Zergling", 12, zerglings_at);
+    f.fm->normalize_root(s);
+    for (Group& g : s.groups())
+      if (g.player == Player::kMax && !g.is_building()) g.end = s.frame() + 1000;  // busy: the Zerglings decide
+      else if (!g.is_building()) g.script = static_cast<std::uint8_t>(Script::kHold);
+    return s;
+  };
+  auto zergling_end = [&](const PortfolioGame& game, RegionId at, Order& order) {
+    GameState s = make(at);
+    SquadChoices ch;
+    Rng rng(1, 0);
+    EXPECT_EQ(game.to_move(s), Player::kMin);
+    game.playout_step(s, Player::kMin, ch, rng);
+    for (const Group& g : s.groups())
+      if (g.player == Player::kMin && !g.is_building()) {
+        order = g.order;
+        return g.end - s.frame();
+      }
+    return Frame{-1};
+  };
+  Order order{};
+  const Frame idle = f.fm->params().idle_frames;
+  EXPECT_EQ(zergling_end(game_with(false, 1, false), 10, order), idle);
+  EXPECT_EQ(order, Order::kIdle);
+  EXPECT_GE(zergling_end(game_with(true, 1, false), 10, order), kFrameNever - 100000);
+  EXPECT_EQ(order, Order::kIdle);
+  EXPECT_EQ(zergling_end(game_with(true, 1, true), 10, order), idle);  // it may defend later
+  // In contact (the Marines' region) it attacks as before, to the end of the fight.
+  const Frame fight = zergling_end(game_with(false, 1, false), 9, order);
+  EXPECT_EQ(order, Order::kAttack);
+  EXPECT_EQ(zergling_end(game_with(true, 1, false), 9, order), fight);
+  EXPECT_LT(fight, idle);
+  // Over whole playouts: fewer decisions.
+  auto decisions = [&](bool steady) {
+    const PortfolioGame game = game_with(steady, 1, false);
+    long total = 0;
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+      GameState s = f.typical();
+      game.infer_scripts(s, Player::kMin);
+      SquadChoices buf;
+      Rng rng(seed, 0);
+      const Frame limit = s.frame() + 1440;
+      for (int guard = 0; guard < 10000 && s.frame() < limit; ++guard) {
+        const Player pl = game.to_move(s);
+        if (pl == Player::kNone) {
+          if (game.terminal(s)) break;
+          game.advance(s, limit);
+          continue;
+        }
+        game.playout_step(s, pl, buf, rng);
+        ++total;
+      }
+    }
+    return total;
+  };
+  EXPECT_LT(decisions(true), decisions(false));
+}
+
 TEST(PortfolioGame, AnOpponentThatDefendsAnswersAnAttackOnItsBaseThenHolds) {
   ModelFixture f;
   DestroyScoreEvaluation eval;

@@ -660,12 +660,23 @@ TEST(PlannerEvaluation, ConcentrationBringsASplitArmyTogether) {
       if (o.order == model::Order::kMove && o.target_region == 1) return true;
     return false;
   };
+  // Material alone cannot tell the plans apart (no fight is within reach), so whether the
+  // squads close in is left to chance and plan stability; with the term they close in always.
+  // Counted over seeds, as one seed's tie-break is not a property of the evaluation.
   for (double w : {0.0, 1.0}) {
-    auto cfg = make_config([&](PlannerConfig& c) { c.algorithm = fmt::format("mctscd:concentration={}", w); });
-    Planner p(test::line_graph(10), cfg);
-    const Plan plan = p.plan(s, SearchBudget::capped(400));
-    ASSERT_EQ(plan.orders.size(), 2u);
-    EXPECT_EQ(moves_together(plan), w > 0) << "concentration " << w;
+    int together = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      auto cfg = make_config([&](PlannerConfig& c) {
+        c.algorithm = fmt::format("mctscd:concentration={}", w);
+        c.seed = seed;
+      });
+      Planner p(test::line_graph(10), cfg);
+      const Plan plan = p.plan(s, SearchBudget::capped(400));
+      ASSERT_EQ(plan.orders.size(), 2u);
+      together += moves_together(plan);
+    }
+    if (w > 0) EXPECT_EQ(together, 8) << "concentration " << w;
+    else EXPECT_LE(together, 3) << "concentration " << w;
   }
 }
 

@@ -90,6 +90,12 @@ struct PortfolioParams {
   /// stopping at the first region with enemies or at the goal. Fewer decisions per playout;
   /// an enemy that walks into a region the squad is crossing is not met on the way.
   bool long_moves = false;
+  /// Playouts: an opponent squad that keeps holding out of contact stays idle to the end of
+  /// the playout instead of for `ModelParams::idle_frames`. With `keep_opponent` 1 and without
+  /// `opponent_defends` it would hold again at every later decision anyway (an idle group
+  /// fights whoever comes into its region, as an attacking one does), so only the decision
+  /// points go: about a third of a playout's decisions, each an end of the forward model's step.
+  bool steady_holds = true;
   /// Playouts: fights are uncertain (0: off). At each playout decision every group in a region
   /// in contact has its pool scaled by 1 + U(-a, a), a = playout_noise * sqrt(frames since the
   /// last draw / 24) — the variance of one U(-playout_noise, playout_noise) factor per second
