@@ -198,32 +198,37 @@ TEST(SquadScripts, ALongMoveWalksOnUntilTheFirstRegionWithEnemies) {
   EXPECT_LT(f.graph.ground_distance(second.target, 15), f.graph.ground_distance(first.target, 15));
 }
 
+// Playout decisions (playout_step calls) over 30 seeded 1,440-frame playouts from the fixture's
+// typical state.
+long playout_decisions(const ModelFixture& f, const PortfolioGame& game) {
+  long total = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    GameState s = f.typical();
+    game.infer_scripts(s, Player::kMin);
+    SquadChoices buf;
+    Rng rng(seed, 0);
+    const Frame limit = s.frame() + 1440;
+    for (int guard = 0; guard < 10000 && s.frame() < limit; ++guard) {
+      const Player pl = game.to_move(s);
+      if (pl == Player::kNone) {
+        if (game.terminal(s)) break;
+        game.advance(s, limit);
+        continue;
+      }
+      game.playout_step(s, pl, buf, rng);
+      ++total;
+    }
+  }
+  return total;
+}
+
 TEST(PortfolioGame, LongMovesMakePlayoutsOfFewerDecisions) {
   ModelFixture f;
   DestroyScoreEvaluation eval;
   PortfolioParams pp;
   auto decisions = [&](bool long_moves) {
     pp.long_moves = long_moves;
-    PortfolioGame game(*f.fm, eval, pp);
-    long total = 0;
-    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-      GameState s = f.typical();
-      game.infer_scripts(s, Player::kMin);
-      SquadChoices buf;
-      Rng rng(seed, 0);
-      const Frame limit = s.frame() + 1440;
-      for (int guard = 0; guard < 10000 && s.frame() < limit; ++guard) {
-        const Player pl = game.to_move(s);
-        if (pl == Player::kNone) {
-          if (game.terminal(s)) break;
-          game.advance(s, limit);
-          continue;
-        }
-        game.playout_step(s, pl, buf, rng);
-        ++total;
-      }
-    }
-    return total;
+    return playout_decisions(f, PortfolioGame(*f.fm, eval, pp));
   };
   const long short_walks = decisions(false), long_walks = decisions(true);
   EXPECT_LT(long_walks, short_walks * 9 / 10) << long_walks << " vs " << short_walks;
@@ -468,7 +473,7 @@ TEST(PortfolioGame, SteadyHoldsDropOnlyTheOpponentsRepeatedHolds) {
     for (const Group& g : s.groups())
       if (g.player == Player::kMin && !g.is_building()) {
         order = g.order;
-        return g.end - s.frame();
+        return g.end == kFrameNever ? kFrameNever : g.end - s.frame();
       }
     return Frame{-1};
   };
@@ -476,7 +481,7 @@ TEST(PortfolioGame, SteadyHoldsDropOnlyTheOpponentsRepeatedHolds) {
   const Frame idle = f.fm->params().idle_frames;
   EXPECT_EQ(zergling_end(game_with(false, 1, false), 10, order), idle);
   EXPECT_EQ(order, Order::kIdle);
-  EXPECT_GE(zergling_end(game_with(true, 1, false), 10, order), kFrameNever - 100000);
+  EXPECT_EQ(zergling_end(game_with(true, 1, false), 10, order), kFrameNever);
   EXPECT_EQ(order, Order::kIdle);
   EXPECT_EQ(zergling_end(game_with(true, 1, true), 10, order), idle);  // it may defend later
   // In contact (the Marines' region) it attacks as before, to the end of the fight.
@@ -485,29 +490,7 @@ TEST(PortfolioGame, SteadyHoldsDropOnlyTheOpponentsRepeatedHolds) {
   EXPECT_EQ(zergling_end(game_with(true, 1, false), 9, order), fight);
   EXPECT_LT(fight, idle);
   // Over whole playouts: fewer decisions.
-  auto decisions = [&](bool steady) {
-    const PortfolioGame game = game_with(steady, 1, false);
-    long total = 0;
-    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-      GameState s = f.typical();
-      game.infer_scripts(s, Player::kMin);
-      SquadChoices buf;
-      Rng rng(seed, 0);
-      const Frame limit = s.frame() + 1440;
-      for (int guard = 0; guard < 10000 && s.frame() < limit; ++guard) {
-        const Player pl = game.to_move(s);
-        if (pl == Player::kNone) {
-          if (game.terminal(s)) break;
-          game.advance(s, limit);
-          continue;
-        }
-        game.playout_step(s, pl, buf, rng);
-        ++total;
-      }
-    }
-    return total;
-  };
-  EXPECT_LT(decisions(true), decisions(false));
+  EXPECT_LT(playout_decisions(f, game_with(true, 1, false)), playout_decisions(f, game_with(false, 1, false)));
 }
 
 TEST(PortfolioGame, AnOpponentThatDefendsAnswersAnAttackOnItsBaseThenHolds) {
