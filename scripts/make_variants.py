@@ -10,7 +10,18 @@ locations. The output is deterministic: the same files come out of the same bund
 
 The shift picks the donor (map i takes the mirror of map i + shift, in name order); different
 shifts give different sets. docs/results.md, "Generalisation", says what they are used for.
+
+With --grid-maps DIR the maps are instead the grids in DIR that have no start locations (the
+`sc1` grids: real Brood War maps the planner was never tuned on): each takes the mirror of
+bundled scenario i + shift at its scale, and the two bases are placed by a rule read off the
+map's own analysis (`staralgo map analyze --json`): the two regions of at least 100,000 px² in
+the largest component that lie farthest apart by ground path (region centre to chokepoint to
+region centre), each side's natural the first region on its path to the other's base.
+
+    python3 scripts/make_variants.py --grid-maps data/maps/sc1 [--shift 0]
 """
+import heapq
+import subprocess
 import argparse
 import copy
 import glob
@@ -42,21 +53,124 @@ def rebase(at, start_of):
     raise ValueError(f"placement {at} cannot be moved to another map")
 
 
+def ground_paths(analysis, source):
+    """Shortest ground path lengths and predecessors from region `source` over the chokepoints."""
+    centre = {r["id"]: r["center"] for r in analysis["regions"]}
+    edges = {r["id"]: [] for r in analysis["regions"]}
+    for c in analysis["chokepoints"]:
+        a, b = c["regions"]
+        w = (sum((x - y) ** 2 for x, y in zip(centre[a], c["center"])) ** 0.5 +
+             sum((x - y) ** 2 for x, y in zip(c["center"], centre[b])) ** 0.5)
+        edges[a].append((b, w))
+        edges[b].append((a, w))
+    dist, prev, heap = {source: 0.0}, {}, [(0.0, source)]
+    while heap:
+        d, r = heapq.heappop(heap)
+        if d > dist[r]:
+            continue
+        for n, w in edges[r]:
+            if d + w < dist.get(n, float("inf")):
+                dist[n], prev[n] = d + w, r
+                heapq.heappush(heap, (d + w, n))
+    return dist, prev
+
+
+def grid_bases(analysis, min_size=100_000.0):
+    """(start, natural) region ids of the two sides, by the rule in the module's docstring."""
+    regions = analysis["regions"]
+    size_of = {}
+    for r in regions:
+        size_of[r["component"]] = size_of.get(r["component"], 0.0) + r["size_px2"]
+    main = max(sorted(size_of), key=lambda c: size_of[c])
+    candidates = [r["id"] for r in regions if r["component"] == main and r["size_px2"] >= min_size]
+    best = None
+    for a in candidates:
+        dist, _ = ground_paths(analysis, a)
+        for b in candidates:
+            if b > a and b in dist and (best is None or dist[b] > best[0]):
+                best = (dist[b], a, b)
+    if best is None:
+        raise SystemExit(f"{analysis['map']}: no two connected regions of {min_size:g} px2 or more")
+    _, a, b = best
+    out = []
+    for me, them in ((a, b), (b, a)):
+        _, prev = ground_paths(analysis, them)
+        first = prev.get(me, me)  # the path from me to them, read backwards from them's tree
+        out.append((me, first if first != them else me))
+    return out
+
+
+def grid_variants(args, mirrors):
+    centre = {}
+    maps = sorted(f for f in glob.glob(os.path.join(args.grid_maps, "*.map"))
+                  if not os.path.exists(f.removesuffix(".map") + ".starts.txt"))
+    if not maps:
+        raise SystemExit(f"no grid without start locations in {args.grid_maps}")
+    for i, path in enumerate(maps):
+        analysis = json.loads(subprocess.run([args.staralgo, "map", "analyze", path, "--json"], check=True,
+                                             capture_output=True, text=True).stdout)
+        centre = {r["id"]: r["center"] for r in analysis["regions"]}
+        bases = grid_bases(analysis)
+        donor = mirrors[(i + args.shift) % len(mirrors)]
+        factor = SCALES[(i + args.shift) % len(SCALES)]
+        name = os.path.basename(path).removesuffix(".map")
+        v = {
+            "name": f"{name.lower()}-{race_of(donor)}x{factor:g}",
+            "description": (f"Variant mirror on the grid {name}: the armies of {donor['name']} scaled by "
+                            f"{factor:g}, bases in regions {bases[0][0]} and {bases[1][0]} "
+                            f"(scripts/make_variants.py --grid-maps, shift {args.shift})."),
+            "map": os.path.relpath(path, args.out),
+            "frame": donor["frame"],
+            "frame_limit": donor["frame_limit"],
+            "sides": [],
+        }
+        for s in range(2):
+            start, natural = bases[s]
+
+            def place(at):
+                key = next(iter(at))
+                if key not in ("start", "natural"):
+                    raise ValueError(f"placement {at} cannot be moved to another map")
+                return {"position": centre[start if key == "start" else natural]}
+
+            side = copy.deepcopy(donor["sides"][s])
+            for b in side.get("buildings", []):
+                b["at"] = place(b["at"])
+            for q in side["squads"]:
+                q["at"] = place(q["at"])
+                q["units"] = scaled(q["units"], factor)
+            for p in side.get("production", []):
+                p["at"] = place(p["at"])
+                p["units"] = scaled(p["units"], factor)
+            v["sides"].append(side)
+        out = os.path.join(args.out, v["name"] + ".json")
+        with open(out, "w") as f:
+            json.dump(v, f, indent=1)
+            f.write("\n")
+        print(out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     here = os.path.dirname(os.path.abspath(__file__))
     ap.add_argument("--scenarios", default=os.path.join(here, "..", "data", "scenarios"))
     ap.add_argument("--out", help="default: data/scenarios/variants/shift<SHIFT>")
     ap.add_argument("--shift", type=int, default=5)
+    ap.add_argument("--grid-maps", help="place the armies on these grids instead (see above)")
+    ap.add_argument("--staralgo", default=os.path.join(here, "..", "build", "release", "src", "cli", "staralgo"))
     args = ap.parse_args()
 
     if args.out is None:
-        args.out = os.path.join(here, "..", "data", "scenarios", "variants", f"shift{args.shift}")
+        leaf = f"grid{args.shift}" if args.grid_maps else f"shift{args.shift}"
+        args.out = os.path.join(here, "..", "data", "scenarios", "variants", leaf)
     files = sorted(glob.glob(os.path.join(args.scenarios, "*-mirror.json")))
     mirrors = [json.load(open(f)) for f in files]
     if not mirrors:
         raise SystemExit(f"no *-mirror.json in {args.scenarios}")
     os.makedirs(args.out, exist_ok=True)
+    if args.grid_maps:
+        grid_variants(args, mirrors)
+        return
     for i, target in enumerate(mirrors):
         donor = mirrors[(i + args.shift) % len(mirrors)]
         factor = SCALES[(i + args.shift) % len(SCALES)]

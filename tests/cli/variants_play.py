@@ -2,7 +2,8 @@
 """The variant mirrors of scripts/make_variants.py (docs/results.md, "Generalisation") are
 scenarios the planner can play: the generator is deterministic, every variant is a mirror (both
 sides the same army, buildings and production), each one loads and plans, and one game of each
-set is played to its end.
+set is played to its end. The same for the mirrors it places on the bundled grids without start
+locations (`--grid-maps`), whose two bases must also lie apart.
 
 Usage: variants_play.py STARALGO SCRIPTS_DIR SCENARIOS_DIR
 """
@@ -27,23 +28,30 @@ def main() -> int:
     sa, scripts, scenarios = sys.argv[1:4]
     failures = []
     tmp = tempfile.mkdtemp(prefix="staralgo-variants-")
-    for shift in (3, 5):
-        outs = [os.path.join(tmp, f"s{shift}-{k}") for k in (0, 1)]
+    grids = os.path.join(scenarios, "..", "maps", "sc1")
+    n_grids = len([m for m in glob.glob(os.path.join(grids, "*.map")) if not os.path.exists(m[:-4] + ".starts.txt")])
+    n_mirrors = len(glob.glob(os.path.join(scenarios, "*-mirror.json")))
+    sets = [(f"shift {k}", ["--shift", str(k)], n_mirrors) for k in (3, 5)]
+    sets.append(("grids", ["--shift", "0", "--grid-maps", grids, "--staralgo", sa], n_grids))
+    for label, extra, expected in sets:
+        outs = [os.path.join(tmp, f"{label.replace(' ', '')}-{k}") for k in (0, 1)]
         for out in outs:
             subprocess.run([sys.executable, os.path.join(scripts, "make_variants.py"), "--scenarios", scenarios,
-                            "--out", out, "--shift", str(shift)], check=True, capture_output=True)
+                            "--out", out] + extra, check=True, capture_output=True)
         files = sorted(glob.glob(os.path.join(outs[0], "*.json")))
-        mirrors = glob.glob(os.path.join(scenarios, "*-mirror.json"))
-        if len(files) != len(mirrors):
-            failures.append(f"shift {shift}: {len(files)} variants for {len(mirrors)} mirrors")
+        if len(files) != expected or expected == 0:
+            failures.append(f"{label}: {len(files)} variants, {expected} expected")
         names = [os.path.basename(f) for f in files]
         same, diff, errs = filecmp.cmpfiles(outs[0], outs[1], names, shallow=False)
         if diff or errs:
-            failures.append(f"shift {shift}: two runs differ in {diff + errs}")
+            failures.append(f"{label}: two runs differ in {diff + errs}")
         for f in files:
             s = json.load(open(f))
             if army(s["sides"][0]) != army(s["sides"][1]):
                 failures.append(f"{f}: the two sides differ")
+            bases = [json.dumps(side["buildings"][0]["at"]) for side in s["sides"]]
+            if bases[0] == bases[1]:
+                failures.append(f"{f}: both sides' first building stands at {bases[0]}")
             r = subprocess.run([sa, "plan", "--scenario", f, "--budget-ms", "0", "--iterations", "30", "--json"],
                                capture_output=True, text=True, timeout=120)
             if r.returncode != 0:
