@@ -20,13 +20,13 @@ region centre), each side's natural the first region on its path to the other's 
 
     python3 scripts/make_variants.py --grid-maps data/maps/sc1 [--shift 0]
 """
-import heapq
-import subprocess
 import argparse
 import copy
 import glob
+import heapq
 import json
 import os
+import subprocess
 
 SCALES = [0.5, 2.0, 1.0, 1.5, 0.25]
 RACE = {"Protoss": "P", "Terran": "T", "Zerg": "Z"}
@@ -51,6 +51,28 @@ def rebase(at, start_of):
     if key in ("start", "natural"):
         return {key: start_of[value]}
     raise ValueError(f"placement {at} cannot be moved to another map")
+
+
+def moved_side(side, place, factor):
+    """A copy of a donor's side with every placement replaced by place(at) and counts scaled."""
+    side = copy.deepcopy(side)
+    for b in side.get("buildings", []):
+        b["at"] = place(b["at"])
+    for q in side["squads"]:
+        q["at"] = place(q["at"])
+        q["units"] = scaled(q["units"], factor)
+    for p in side.get("production", []):
+        p["at"] = place(p["at"])
+        p["units"] = scaled(p["units"], factor)
+    return side
+
+
+def write(variant, out_dir):
+    path = os.path.join(out_dir, variant["name"] + ".json")
+    with open(path, "w") as f:
+        json.dump(variant, f, indent=1)
+        f.write("\n")
+    print(path)
 
 
 def ground_paths(analysis, source):
@@ -101,7 +123,6 @@ def grid_bases(analysis, min_size=100_000.0):
 
 
 def grid_variants(args, mirrors):
-    centre = {}
     maps = sorted(f for f in glob.glob(os.path.join(args.grid_maps, "*.map"))
                   if not os.path.exists(f.removesuffix(".map") + ".starts.txt"))
     if not maps:
@@ -125,29 +146,16 @@ def grid_variants(args, mirrors):
             "sides": [],
         }
         for s in range(2):
-            start, natural = bases[s]
+            where = {"start": centre[bases[s][0]], "natural": centre[bases[s][1]]}
 
             def place(at):
                 key = next(iter(at))
-                if key not in ("start", "natural"):
+                if key not in where:
                     raise ValueError(f"placement {at} cannot be moved to another map")
-                return {"position": centre[start if key == "start" else natural]}
+                return {"position": where[key]}
 
-            side = copy.deepcopy(donor["sides"][s])
-            for b in side.get("buildings", []):
-                b["at"] = place(b["at"])
-            for q in side["squads"]:
-                q["at"] = place(q["at"])
-                q["units"] = scaled(q["units"], factor)
-            for p in side.get("production", []):
-                p["at"] = place(p["at"])
-                p["units"] = scaled(p["units"], factor)
-            v["sides"].append(side)
-        out = os.path.join(args.out, v["name"] + ".json")
-        with open(out, "w") as f:
-            json.dump(v, f, indent=1)
-            f.write("\n")
-        print(out)
+            v["sides"].append(moved_side(donor["sides"][s], place, factor))
+        write(v, args.out)
 
 
 def main():
@@ -189,21 +197,8 @@ def main():
             "sides": [],
         }
         for s in range(2):
-            side = copy.deepcopy(donor["sides"][s])
-            for b in side.get("buildings", []):
-                b["at"] = rebase(b["at"], start_of)
-            for q in side["squads"]:
-                q["at"] = rebase(q["at"], start_of)
-                q["units"] = scaled(q["units"], factor)
-            for p in side.get("production", []):
-                p["at"] = rebase(p["at"], start_of)
-                p["units"] = scaled(p["units"], factor)
-            v["sides"].append(side)
-        path = os.path.join(args.out, v["name"] + ".json")
-        with open(path, "w") as f:
-            json.dump(v, f, indent=1)
-            f.write("\n")
-        print(path)
+            v["sides"].append(moved_side(donor["sides"][s], lambda at: rebase(at, start_of), factor))
+        write(v, args.out)
 
 
 if __name__ == "__main__":
