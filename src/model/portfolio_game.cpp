@@ -21,6 +21,8 @@ void PortfolioParams::validate() const {
     throw InvalidArgument(fmt::format("PortfolioParams.stability = {}: must be in [0, 10]", stability));
   if (!(playout_noise >= 0 && playout_noise <= 0.5))
     throw InvalidArgument(fmt::format("PortfolioParams.playout_noise = {}: must be in [0, 0.5]", playout_noise));
+  if (default_script != Script::kHold && default_script != Script::kGather)
+    throw InvalidArgument(fmt::format("PortfolioParams.default_script = {}: must be hold or gather", to_string(default_script)));
 }
 
 PortfolioGame::PortfolioGame(const ForwardModel& model, const Evaluation& eval, PortfolioParams params)
@@ -225,6 +227,12 @@ void PortfolioGame::infer_scripts(State& s, Player p) const noexcept {
                                                                     : Script::kHold;
     g.script = static_cast<std::uint8_t>(sc);
   }
+}
+
+void PortfolioGame::default_scripts(State& s, Player p) const noexcept {
+  if (params_.default_script == Script::kHold || params_.default_script == Script::kNone) return;
+  for (Group& g : s.groups())
+    if (g.player == p && !g.is_building() && g.script == 0) g.script = static_cast<std::uint8_t>(params_.default_script);
 }
 
 std::uint64_t PortfolioGame::state_key(const State& s) const noexcept {

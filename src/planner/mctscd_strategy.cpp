@@ -22,7 +22,14 @@ using model::PortfolioGame;
 struct Settings {
   search::MctscdParams engine;   // threads and seed come from the PlannerConfig
   ActionSpace actions = ActionSpace::kScripts;
-  model::PortfolioParams portfolio;
+  /// Over scripts a squad no search has chosen a plan for gathers with the army (Negamax's and
+  /// the engine's default is hold): against hold 0.763 over 396 games against 0.727, 8 losses
+  /// against 21; against Negamax 0.596 against 0.587 (docs/results.md, 2026-12-18, night).
+  model::PortfolioParams portfolio = [] {
+    model::PortfolioParams p;
+    p.default_script = model::Script::kGather;
+    return p;
+  }();
   /// One search per squad with its share of the budget (true), or one search whose principal
   /// line decides the squads (false).
   bool per_squad = false;
@@ -158,6 +165,7 @@ class PortfolioMctscdStrategy final : public Strategy {
     if (!ponder_) return {};
     model::GameState start = root;
     if (infer_) game_.infer_scripts(start, Player::kMin);
+    game_.default_scripts(start, Player::kMax);
     // The root is the next decision point (the enemy's, or ours when a squad arrives); the
     // tree stays for the next call to reuse.
     return engine_.search(start, budget, executor).stats;
@@ -165,14 +173,15 @@ class PortfolioMctscdStrategy final : public Strategy {
   void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept override {
     model::GameState start = root;
     if (infer_) game_.infer_scripts(start, Player::kMin);
+    game_.default_scripts(start, Player::kMax);
     if (per_squad_) {
       decide_per_squad(start, budget, executor, out);
       return;
     }
     auto r = engine_.search(start, budget, executor);
-    keep_previous(root, r);
+    keep_previous(start, r);
     // The searched line decides the squads it covers; the rest keep their script (or hold).
-    replay_line(game_, root, choices_, r.line, r.line_length, out);
+    replay_line(game_, start, choices_, r.line, r.line_length, out);
     out.value = r.value;
     explain(r, out);
     out.stats = std::move(r.stats);
@@ -291,13 +300,14 @@ class PortfolioNaiveStrategy final : public Strategy {
   void decide(const model::GameState& root, const SearchBudget& budget, Executor&, Decision& out) noexcept override {
     model::GameState start = root;
     if (infer_) game_.infer_scripts(start, Player::kMin);
+    game_.default_scripts(start, Player::kMax);
     auto r = engine_.search(start, budget);
     const model::ScriptMove* line = r.line;
     int length = r.line_length;
     if (stability_ > 0 && r.incumbent_length > 0 && !std::equal(r.line, r.line + r.line_length, r.incumbent, r.incumbent + r.incumbent_length) &&
         !clearly_better(r.value, r.stddev, r.visits, r.incumbent_mean, r.incumbent_stddev, r.incumbent_visits, stability_, stability_margin_))
       line = r.incumbent, length = r.incumbent_length;
-    replay_line(game_, root, choices_, line, length, out);
+    replay_line(game_, start, choices_, line, length, out);
     out.value = r.value;
     explain_options(game_, r.root_moves, r.has_move, length > 0 ? &line[0] : nullptr,
                     [&](std::uint64_t hash, std::uint64_t& visits, double& mean) {

@@ -85,6 +85,7 @@ class PortfolioNegamaxStrategy final : public Strategy {
     const std::int64_t t0 = now_ns();
     model::GameState start = root;
     if (c_infer_) game_.infer_scripts(start, Player::kMin);
+    game_.default_scripts(start, Player::kMax);
     decide_squads(game_, start, choices_, out, [&](const model::GameState& s, const model::SquadChoices& ch, model::ScriptMove& mv) {
       auto r = engine_.search(s, slice(budget, squads_left(s)));
       const int o = r.has_move ? find_option(ch, r.move) : -1;

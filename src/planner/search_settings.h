@@ -42,6 +42,9 @@ void add_portfolio_keys(ParamSchema<S>& schema, ActionsField actions, PortfolioF
                 [portfolio](S& s) -> auto& { return portfolio(s).stability; });
   schema.number("stability_margin", 0, 2, "a squad switches script only when the new one is better by at least this much too",
                 [portfolio](S& s) -> auto& { return portfolio(s).stability_margin; });
+  schema.template choice<model::Script>("default", "the plan of a squad of ours no search has chosen yet: hold, or gather (join the largest army)",
+                                        {{"hold", model::Script::kHold}, {"gather", model::Script::kGather}},
+                                        [portfolio](S& s) -> auto& { return portfolio(s).default_script; });
   schema.flag("infer", "the opponent's scripts at the root are inferred from its observed orders",
               [portfolio](S& s) -> auto& { return portfolio(s).infer_opponent; });
   schema.flag("defends", "playouts: an opponent squad defends its bases when we attack them, else keeps its script",

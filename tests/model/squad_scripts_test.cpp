@@ -345,6 +345,36 @@ TEST(PortfolioGame, PlayoutsKeepScriptsAndInferTheOpponent) {
   }
 }
 
+// default_scripts gives the default to our mobile groups without a script, and to nothing else.
+TEST(PortfolioGame, DefaultScriptsGoToOurUnscriptedMobileGroupsOnly) {
+  ModelFixture f;
+  DestroyScoreEvaluation eval;
+  PortfolioParams pp;
+  pp.default_script = Script::kGather;
+  PortfolioGame game(*f.fm, eval, pp);
+  GameState s = f.typical();
+  int advancing = -1;
+  for (int i = 0; i < s.size(); ++i)
+    if (s.group(i).player == Player::kMax && !s.group(i).is_building()) advancing = i;
+  ASSERT_GE(advancing, 0);
+  s.group(advancing).script = static_cast<std::uint8_t>(Script::kAdvance);
+  game.default_scripts(s, Player::kMax);
+  for (int i = 0; i < s.size(); ++i) {
+    const Group& g = s.group(i);
+    const Script want = g.player != Player::kMax || g.is_building() ? Script::kNone
+                        : i == advancing                            ? Script::kAdvance
+                                                                    : Script::kGather;
+    EXPECT_EQ(static_cast<Script>(g.script), want) << "group " << i;
+  }
+  // Hold is what a squad without a script does anyway: nothing is written.
+  PortfolioGame holding(*f.fm, eval);
+  GameState h = f.typical();
+  holding.default_scripts(h, Player::kMax);
+  for (const Group& g : h.groups()) EXPECT_EQ(g.script, 0);
+  pp.default_script = Script::kAdvance;
+  EXPECT_THROW(PortfolioGame(*f.fm, eval, pp), InvalidArgument);
+}
+
 // The opponent model reads an observed move towards our buildings as advance, a retreat as
 // fall-back, and any other move (going home, gathering) as hold: a defender that walks home
 // fights there when attacked (fall-back would have it leave its own base in contact).

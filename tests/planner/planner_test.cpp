@@ -620,7 +620,8 @@ INSTANTIATE_TEST_SUITE_P(PlannerVariants, EveryAlgorithm,
                          ::testing::Values("mctscd:root=naive", "mctscd:root=naive,stability=0", "mctscd:defends=1", "mctscd:settle=1", "mctscd:minimax=0", "mctscd:minimax_at=both,line_visits=3", "mctscd:crn=1",
                                            "mctscd:long_moves=1", "mctscd:quiet=480,quiet_max=1440", "negamax:long_moves=1",
                                            "mctscd:line_stability=1,stability_margin=0.01", "mctscd:concentration=0.1",
-                                           "negamax:concentration=0.1"),
+                                           "negamax:concentration=0.1", "mctscd:default=gather", "negamax:default=gather",
+                                           "mctscd:root=naive,default=gather"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)
@@ -643,10 +644,9 @@ TEST(PlannerScripts, BothActionSpacesPlanAndScriptsAreDeterministic) {
   }
 }
 
-// The concentration term of the evaluation: two squads standing apart, no enemy within the
-// horizon's reach. On material alone every plan is worth the same and the squads keep holding;
-// valued by concentration as well, the search brings them together.
-TEST(PlannerEvaluation, ConcentrationBringsASplitArmyTogether) {
+// Two squads of six Marines in regions 0 and 2 of a line of ten, the enemy's base in 9: no
+// fight within the horizon's reach, so material alone values every plan the same.
+Snapshot split_army() {
   Snapshot s;
   s.frame = 1000;
   s.squads.push_back(squad(1, {unit("Terran_Marine", 6, 0)}));
@@ -654,30 +654,54 @@ TEST(PlannerEvaluation, ConcentrationBringsASplitArmyTogether) {
   s.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
   s.enemies.push_back(unit("Protoss_Nexus", 1, 9));
   s.enemies.push_back(unit("Protoss_Zealot", 2, 9));
-  auto moves_together = [](const Plan& p) {
-    // Region ids are positions on the line: a squad closes in when its target lies between.
-    for (const SquadOrder& o : p.orders)
-      if (o.order == model::Order::kMove && o.target_region == 1) return true;
-    return false;
-  };
-  // Material alone cannot tell the plans apart (no fight is within reach), so whether the
-  // squads close in is left to chance and plan stability; with the term they close in always.
-  // Counted over seeds, as one seed's tie-break is not a property of the evaluation.
-  for (double w : {0.0, 1.0}) {
-    int together = 0;
-    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-      auto cfg = make_config([&](PlannerConfig& c) {
-        c.algorithm = fmt::format("mctscd:concentration={}", w);
-        c.seed = seed;
-      });
-      Planner p(test::line_graph(10), cfg);
-      const Plan plan = p.plan(s, SearchBudget::capped(400));
-      ASSERT_EQ(plan.orders.size(), 2u);
-      together += moves_together(plan);
-    }
-    if (w > 0) EXPECT_EQ(together, 8) << "concentration " << w;
-    else EXPECT_LE(together, 3) << "concentration " << w;
+  return s;
+}
+
+// Plans split_army() with `algorithm` for seeds 1..8 (400 iterations each) and counts the
+// plans in which a squad closes in: region ids are positions on the line, so the squad in 2
+// joins the one in 0 through 1. Counted over seeds, as one seed's tie-break is not a property
+// of what is tested. `check(plan)` sees each plan.
+template <class Check>
+int plans_closing_in(const std::string& algorithm, Check&& check) {
+  const Snapshot s = split_army();
+  int together = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    auto cfg = make_config([&](PlannerConfig& c) {
+      c.algorithm = algorithm;
+      c.seed = seed;
+    });
+    Planner p(test::line_graph(10), cfg);
+    const Plan plan = p.plan(s, SearchBudget::capped(400));
+    EXPECT_EQ(plan.orders.size(), 2u);
+    check(plan);
+    bool joins = false;
+    for (const SquadOrder& o : plan.orders) joins |= o.order == model::Order::kMove && o.target_region == 1;
+    together += joins;
   }
+  return together;
+}
+
+// The concentration term of the evaluation. On material alone whether the squads close in is
+// left to chance and plan stability (with hold as the default plan: gather, MCTSCD's default,
+// closes in by itself); valued by concentration as well, they close in always.
+TEST(PlannerEvaluation, ConcentrationBringsASplitArmyTogether) {
+  EXPECT_EQ(plans_closing_in("mctscd:concentration=1,default=hold", [](const Plan&) {}), 8);
+  EXPECT_LE(plans_closing_in("mctscd:concentration=0,default=hold", [](const Plan&) {}), 3);
+}
+
+// A squad no search has chosen a plan for follows `default`: with gather, and a margin that
+// keeps noise-sized differences from overturning it, the squads of the split army come
+// together; with hold the first squad stays and a later one's move is left to chance (it takes
+// the searched line's move).
+TEST(PlannerDefaultScript, GatherBringsASplitArmyTogetherHoldKeepsItInPlace) {
+  EXPECT_EQ(plans_closing_in("mctscd:default=gather,stability_margin=0.01",
+                             [](const Plan& plan) {
+                               for (const SquadOrder& o : plan.orders) EXPECT_EQ(o.script, "gather");
+                             }),
+            8);
+  EXPECT_LE(plans_closing_in("mctscd:default=hold,stability_margin=0.01", [](const Plan&) {}), 3);
+  auto bad = make_config([&](PlannerConfig& c) { c.algorithm = "mctscd:default=advance"; });
+  EXPECT_THROW(Planner(test::line_graph(10), bad), InvalidArgument);
 }
 
 }  // namespace

@@ -77,6 +77,10 @@ struct PortfolioParams {
   /// The opponent's scripts at the root come from its observed orders (infer_scripts); false:
   /// drawn uniformly in the playouts.
   bool infer_opponent = true;
+  /// The plan a squad of ours follows before any search chose one (new production, the first
+  /// call): plan stability's incumbent, and the script it keeps in playouts. kHold: it stays
+  /// where it is; kGather: it joins the largest army (and strikes with it once gathered).
+  Script default_script = Script::kHold;
   /// Values are read after the fights under way are played to their end
   /// (ForwardModel::settle_fights): a horizon that falls in a fight does not value it half-fought.
   bool settle_fights = false;
@@ -167,6 +171,9 @@ class PortfolioGame {
   /// its own base when attacked, which made attacks look cheap). The enemy is assumed to go on
   /// doing what it is seen doing; playouts and the tree may still change it.
   void infer_scripts(State& s, Player p) const noexcept;
+  /// Each of `p`'s mobile groups without a script gets PortfolioParams::default_script (none
+  /// when that is kHold: a squad without a script holds anyway, and draws in playouts).
+  void default_scripts(State& s, Player p) const noexcept;
 
   /// The option of `m` that stands for `script` (-1 when none does).
   static int option_of(const Moves& m, Script script) noexcept;
