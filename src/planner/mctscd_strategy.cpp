@@ -236,7 +236,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   }
 
   // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
-  // the planner; hold when it has none) unless the search's choice beats it by `stability`
+  // the planner; its default plan when it has none) unless the search's choice beats it by `stability`
   // standard errors of the difference of their means. Later squads take the line's move only
   // when its node has at least min_line_visits_ visits and, with line_stability, when it beats
   // their own script's sibling in the same way (else they, and the squads after, keep their
@@ -256,7 +256,7 @@ class PortfolioMctscdStrategy final : public Strategy {
     const model::SquadChoices& ch = r.root_moves;
     if (ch.squad.n == 0) return;
     int cur = PortfolioGame::option_of(ch, static_cast<model::Script>(root.group(ch.squad.members[0]).script));
-    if (cur < 0) cur = 0;  // no script yet: hold is the default plan
+    if (cur < 0) cur = 0;  // no option stands for its script: hold
     if (find_option(ch, r.line[0]) == cur) return;
     model::ScriptMove keep;
     game_.decode(ch, static_cast<std::uint64_t>(cur), keep);
@@ -287,7 +287,7 @@ class PortfolioMctscdStrategy final : public Strategy {
 };
 
 // The root's joint decision by NaiveMC: every squad at the root frame at once. Plan stability
-// as for the tree: the incumbent (every squad keeps its script, hold when it has none) stays
+// as for the tree: the incumbent (every squad keeps its script, its default plan when it has none) stays
 // unless the chosen joint action's mean beats it by `stability` standard errors.
 class PortfolioNaiveStrategy final : public Strategy {
  public:
