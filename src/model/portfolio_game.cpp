@@ -230,7 +230,7 @@ void PortfolioGame::infer_scripts(State& s, Player p) const noexcept {
 }
 
 void PortfolioGame::default_scripts(State& s, Player p) const noexcept {
-  if (params_.default_script == Script::kHold || params_.default_script == Script::kNone) return;
+  if (params_.default_script == Script::kHold) return;  // validate() admits hold and gather only
   for (Group& g : s.groups())
     if (g.player == p && !g.is_building() && g.script == 0) g.script = static_cast<std::uint8_t>(params_.default_script);
 }

@@ -693,7 +693,7 @@ TEST(PlannerEvaluation, ConcentrationBringsASplitArmyTogether) {
 // keeps noise-sized differences from overturning it, the squads of the split army come
 // together; with hold the first squad stays and a later one's move is left to chance (it takes
 // the searched line's move).
-TEST(PlannerDefaultScript, GatherBringsASplitArmyTogetherHoldKeepsItInPlace) {
+TEST(PlannerDefaultScript, GatherBringsASplitArmyTogetherHoldLeavesItToChance) {
   EXPECT_EQ(plans_closing_in("mctscd:default=gather,stability_margin=0.01",
                              [](const Plan& plan) {
                                for (const SquadOrder& o : plan.orders) EXPECT_EQ(o.script, "gather");
