@@ -52,7 +52,17 @@ struct Settings {
   /// Over scripts: a later squad takes the line's move only when its node has this many
   /// visits (else it keeps its script).
   int line_visits = 8;
-  bool line_stability = false;
+  /// Over scripts: a later squad of the line leaves its script only for a clearly better option
+  /// (plan stability's test against its own script's sibling). On since 2026-12-18, with
+  /// kept_line: against Negamax 0.616 over 396 games (kept_line alone 0.626, line_stability
+  /// alone 0.614, neither 0.596: all within one run's spread); without it a later squad takes
+  /// the line's move on noise where every option is worth the same (test
+  /// PlannerDefaultScript.GatherBringsASplitArmyTogetherHoldLeavesItToChance).
+  bool line_stability = true;
+  /// Over scripts: when plan stability keeps the first squad's script against the search's
+  /// choice, the later squads take the tree's line below the kept move (true), or keep their
+  /// scripts too (false, the behaviour before 2026-12-18). On (docs/results.md).
+  bool kept_line = true;
   /// Over scripts: search ahead at calls where no squad of ours is free (Strategy::ponder).
   /// Off: against Negamax 0.597 over 500 games against 0.590 without (docs/results.md), not
   /// worth the budget it spends on calls that would otherwise cost nothing.
@@ -124,6 +134,8 @@ const ParamSchema<Settings>& schema() {
              [](Settings& x) -> auto& { return x.portfolio.playout_noise; });
     t.flag("line_stability", "scripts: a later squad of the line, too, leaves its script only for a clearly better option",
            [](Settings& x) -> auto& { return x.line_stability; });
+    t.flag("kept_line", "scripts: when the first squad keeps its script, the later squads follow the tree's line below it (else they keep theirs)",
+           [](Settings& x) -> auto& { return x.kept_line; });
     t.flag("per_squad", "scripts: one search per squad with its share of the budget", [](Settings& x) -> auto& { return x.per_squad; });
     t.flag("ponder", "scripts: at calls where no squad of ours is free, search ahead so the next decision starts from a grown tree",
            [](Settings& x) -> auto& { return x.ponder; });
@@ -155,12 +167,11 @@ class MctscdStrategy final : public Strategy {
 
 class PortfolioMctscdStrategy final : public Strategy {
  public:
-  PortfolioMctscdStrategy(const StrategyContext& c, const search::MctscdParams& p, const model::PortfolioParams& portfolio, bool per_squad,
-                          int line_visits, bool line_stability, bool ponder)
-      : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), stability_(portfolio.stability),
-        stability_margin_(portfolio.stability_margin),
-        infer_(portfolio.infer_opponent), per_squad_(per_squad), min_line_visits_(static_cast<std::uint64_t>(line_visits)),
-        line_stability_(line_stability), ponder_(ponder && p.reuse_tree && !per_squad) {}
+  PortfolioMctscdStrategy(const StrategyContext& c, const search::MctscdParams& p, const Settings& st)
+      : game_(c.game.model(), c.eval, st.portfolio), engine_(game_, p), stability_(st.portfolio.stability),
+        stability_margin_(st.portfolio.stability_margin),
+        infer_(st.portfolio.infer_opponent), per_squad_(st.per_squad), min_line_visits_(static_cast<std::uint64_t>(st.line_visits)),
+        line_stability_(st.line_stability), kept_line_(st.kept_line), ponder_(st.ponder && p.reuse_tree && !st.per_squad) {}
   search::SearchStats ponder(const model::GameState& root, const SearchBudget& budget, Executor& executor) noexcept override {
     if (!ponder_) return {};
     model::GameState start = root;
@@ -237,11 +248,13 @@ class PortfolioMctscdStrategy final : public Strategy {
 
   // Plan stability: the first squad keeps the script it follows (the previous plan's, set by
   // the planner; its default plan when it has none) unless the search's choice beats it by `stability`
-  // standard errors of the difference of their means. Later squads take the line's move only
-  // when its node has at least min_line_visits_ visits and, with line_stability, when it beats
-  // their own script's sibling in the same way (else they, and the squads after, keep their
-  // scripts).
+  // standard errors of the difference of their means. When it keeps it, the later squads keep
+  // theirs too, or, with kept_line_, take the tree's line below the kept move. Later squads take
+  // the line's move only when its node has at least min_line_visits_ visits and, with
+  // line_stability, when it beats their own script's sibling in the same way (else they, and
+  // the squads after, keep their scripts).
   void keep_previous(const model::GameState& root, search::MctscdResult<PortfolioGame>& r) noexcept {
+    keep_first(root, r);
     for (int i = 1; i < r.line_length; ++i) {
       const auto& mine = r.line_move_stat[i];
       const auto& dflt = r.line_default_stat[i];
@@ -252,6 +265,10 @@ class PortfolioMctscdStrategy final : public Strategy {
         break;
       }
     }
+  }
+
+  // The first squad's part of plan stability (see keep_previous).
+  void keep_first(const model::GameState& root, search::MctscdResult<PortfolioGame>& r) noexcept {
     if (r.line_length == 0 || stability_ <= 0) return;
     const model::SquadChoices& ch = r.root_moves;
     if (ch.squad.n == 0) return;
@@ -268,10 +285,10 @@ class PortfolioMctscdStrategy final : public Strategy {
     const bool switch_ok = best != nullptr && current != nullptr && current->visits > 0 &&
                            clearly_better(best->mean, best->stddev, best->visits, current->mean, current->stddev, current->visits,
                                           stability_, stability_margin_);
-    if (!switch_ok) {
-      r.line[0] = keep;
-      r.line_length = 1;
-    }
+    if (switch_ok) return;
+    if (kept_line_ && engine_.line_from(keep, r)) return;
+    r.line[0] = keep;
+    r.line_length = 1;
   }
 
   PortfolioGame game_;
@@ -283,6 +300,7 @@ class PortfolioMctscdStrategy final : public Strategy {
   bool per_squad_;
   std::uint64_t min_line_visits_;
   bool line_stability_;
+  bool kept_line_;
   bool ponder_;
 };
 
@@ -345,7 +363,7 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
     np.seed = p.seed;
     return std::make_unique<PortfolioNaiveStrategy>(c, np, st.portfolio);
   }
-  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st.portfolio, st.per_squad, st.line_visits, st.line_stability, st.ponder);
+  if (scripts) return std::make_unique<PortfolioMctscdStrategy>(c, p, st);
   return std::make_unique<MctscdStrategy>(c.game, p);
 }
 

@@ -74,6 +74,8 @@ struct Mctscd<G>::Impl {
   double root_value = 0;   // quiet extension: the root's undiscounted value
   int n_workers = 1;
   std::uint64_t searches = 0;  // calls so far: successive searches draw fresh random streams
+  int last_trees = 0;                     // trees of the last search (0: none to read)
+  Player last_root_player = Player::kNone;  // its root's mover
 
   Impl(const G& g, const MctscdParams& p) : game(g), params(p) {
     for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
@@ -614,7 +616,12 @@ struct Mctscd<G>::Impl {
     result.line[0] = result.move;
     result.line_visits[0] = result.move_visits;
     result.line_length = 1;
-    for (std::uint32_t h = chosen; result.line_length < MctscdResult<G>::kMaxLine;) {
+    extend_line(chosen, root_player, tmp, result);
+  }
+
+  // The line below `h` (a root child whose move is result.line[0]): appended to result.line.
+  void extend_line(std::uint32_t h, Player root_player, State& tmp, MctscdResult<G>& result) noexcept {
+    while (result.line_length < MctscdResult<G>::kMaxLine) {
       const Node& hn = node(h);
       if (hn.player != root_player) break;
       game.load_state(data(h).state(), tmp);
@@ -676,6 +683,31 @@ Mctscd<G>::~Mctscd() = default;
 template <class G>
 void Mctscd<G>::clear() noexcept {
   impl_->reset_trees();
+  impl_->last_trees = 0;
+}
+
+template <class G>
+bool Mctscd<G>::line_from(const typename G::Move& first, MctscdResult<G>& result) noexcept {
+  Impl& im = *impl_;
+  if (im.last_trees <= 0) return false;
+  const std::uint64_t hash = game_->move_hash(first);
+  // The tree that visited `first` most continues the line, as for the chosen move.
+  std::uint32_t best = kNullNode;
+  std::uint64_t best_visits = 0, total = 0;
+  for (int t = 0; t < im.last_trees; ++t) {
+    if (im.roots[t] == kNullNode) return false;
+    const std::uint32_t c = im.find_child(im.roots[t], hash);
+    if (c == kNullNode) continue;
+    const std::uint64_t v = im.node(c).visits.load(std::memory_order_relaxed);
+    total += v;
+    if (v > best_visits) best = c, best_visits = v;
+  }
+  if (best == kNullNode) return false;
+  result.line[0] = first;
+  result.line_visits[0] = total;
+  result.line_length = 1;
+  im.extend_line(best, im.last_root_player, im.workers[0]->scratch, result);
+  return true;
 }
 
 template <class G>
@@ -687,6 +719,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   const int n = std::max(1, std::min({params_.threads, executor.concurrency(), Impl::kMaxWorkers, static_cast<int>(im.workers.size())}));
   const bool tree_mode = params_.parallel == ParallelMode::kTree && n > 1;
   im.n_workers = n;
+  im.last_trees = 0;  // until this search's trees stand
   im.stopper.start(budget);
   im.root_frame = game.frame(root_state);
   im.limit_frame = frame_add(im.root_frame, params_.horizon_frames);
@@ -714,6 +747,8 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   const std::uint32_t chosen = im.merge_root_children(trees, result);
   if (chosen != kNullNode) im.principal_line(chosen, root_player, w0.scratch, result);
   else game.most_probable(w0.state, result.root_moves, result.move);  // no iteration finished in time
+  im.last_trees = trees;
+  im.last_root_player = root_player;
   result.has_move = true;
   // 5. Statistics.
   im.collect_stats(depth_base, result.stats);

@@ -621,7 +621,7 @@ INSTANTIATE_TEST_SUITE_P(PlannerVariants, EveryAlgorithm,
                                            "mctscd:long_moves=1", "mctscd:quiet=480,quiet_max=1440", "negamax:long_moves=1",
                                            "mctscd:line_stability=1,stability_margin=0.01", "mctscd:concentration=0.1",
                                            "negamax:concentration=0.1", "mctscd:default=gather", "negamax:default=gather",
-                                           "mctscd:root=naive,default=gather"),
+                                           "mctscd:root=naive,default=gather", "mctscd:kept_line=0,line_stability=0"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)
@@ -702,6 +702,43 @@ TEST(PlannerDefaultScript, GatherBringsASplitArmyTogetherHoldLeavesItToChance) {
   EXPECT_LE(plans_closing_in("mctscd:default=hold,stability_margin=0.01", [](const Plan&) {}), 3);
   auto bad = make_config([&](PlannerConfig& c) { c.algorithm = "mctscd:default=advance"; });
   EXPECT_THROW(Planner(test::line_graph(10), bad), InvalidArgument);
+}
+
+// Two squads, each beside an undefended Pylon; plan stability keeps the large squad's hold
+// whatever the search prefers (a margin of 2: never overturned; line_stability off, as the
+// margin would hold the later squad too). With kept_line the small
+// squad takes the tree's answer below the kept hold — it goes for its Pylon — in every seed;
+// without, it keeps its hold too wherever the search preferred another move for the first.
+TEST(PlannerKeptLine, LaterSquadsTakeTheTreesAnswerBelowAKeptScript) {
+  Snapshot s;
+  s.frame = 1000;
+  s.squads.push_back(squad(1, {unit("Terran_Marine", 12, 0)}));
+  s.squads.push_back(squad(2, {unit("Terran_Marine", 6, 9)}));
+  s.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
+  s.enemies.push_back(unit("Protoss_Pylon", 1, 2));
+  s.enemies.push_back(unit("Protoss_Pylon", 1, 10));
+  s.enemies.push_back(unit("Protoss_Nexus", 1, 11));
+  auto raids = [&](const std::string& algorithm) {
+    int n = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      auto cfg = make_config([&](PlannerConfig& c) {
+        c.algorithm = algorithm;
+        c.seed = seed;
+      });
+      Planner p(test::line_graph(12), cfg);
+      const Plan plan = p.plan(s, SearchBudget::capped(400));
+      EXPECT_EQ(plan.orders.size(), 2u);
+      for (const SquadOrder& o : plan.orders) {
+        if (o.squad == 1) {
+          EXPECT_EQ(o.script, "hold") << algorithm << " seed " << seed;
+        }
+        if (o.squad == 2) n += o.target_region == 10;
+      }
+    }
+    return n;
+  };
+  EXPECT_GE(raids("mctscd:default=hold,stability_margin=2,line_stability=0,kept_line=1"), 7);
+  EXPECT_LE(raids("mctscd:default=hold,stability_margin=2,line_stability=0,kept_line=0"), 2);
 }
 
 }  // namespace

@@ -373,6 +373,47 @@ TEST(MctscdToy, TheLineReportsEachMoveBesideTheDefaultSibling) {
   EXPECT_NEAR(dflt.stddev, 0.0, 1e-6);
 }
 
+TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
+  // Two picks of kMax at the root frame. First pick 1 is best, answered by second pick 1; a
+  // caller that keeps first pick 2 (plan stability) should get pick 3, the best answer to it.
+  test::TwoPickRules r;
+  r.options[0] = 2;
+  r.options[1] = 3;
+  r.second = Player::kMax;
+  r.value[0][0] = 0.6, r.value[0][1] = -0.4, r.value[0][2] = 0.1;
+  r.value[1][0] = -0.4, r.value[1][1] = -0.3, r.value[1][2] = 0.3;
+  const test::TwoPickGame g(r);
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;
+  Mctscd<test::TwoPickGame> engine(g, p);
+  const auto res = engine.search(test::TwoPickState{}, SearchBudget::capped(400), ex);
+  ASSERT_EQ(res.line_length, 2);
+  EXPECT_EQ(res.line[0].pick, 1);
+  EXPECT_EQ(res.line[1].pick, 1);
+  auto kept = res;
+  ASSERT_TRUE(engine.line_from(test::TwoPickMove{2}, kept));
+  ASSERT_EQ(kept.line_length, 2);
+  EXPECT_EQ(kept.line[0].pick, 2);
+  EXPECT_EQ(kept.line[1].pick, 3);
+  EXPECT_NEAR(kept.line_move_stat[1].mean, 0.3, 1e-9);
+  EXPECT_NEAR(kept.line_default_stat[1].mean, -0.4, 1e-9);  // pick 1, the default, below pick 2
+  std::uint64_t visits = 0;
+  for (int k = 0; k < res.n_children; ++k)
+    if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) visits = res.children[k].visits;
+  EXPECT_GT(visits, 0u);
+  EXPECT_EQ(kept.line_visits[0], visits);
+  EXPECT_EQ(kept.move.pick, res.move.pick);  // only the line changes
+  // A move no tree has, or no tree at all: false, the result untouched.
+  auto none = res;
+  EXPECT_FALSE(engine.line_from(test::TwoPickMove{7}, none));
+  EXPECT_EQ(none.line[0].pick, 1);
+  EXPECT_EQ(none.line_length, 2);
+  engine.clear();
+  EXPECT_FALSE(engine.line_from(test::TwoPickMove{2}, none));
+  EXPECT_EQ(none.line[0].pick, 1);
+}
+
 TEST(MctscdToy, ParamsValidateNamesTheField) {
   MctscdParams p;
   p.epsilon = 2;

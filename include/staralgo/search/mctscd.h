@@ -151,6 +151,14 @@ class Mctscd {
   /// `budget` and returns the best root move found so far. Never throws; allocates only while
   /// arenas warm up.
   MctscdResult<G> search(const typename G::State& root, const SearchBudget& budget, Executor& executor) noexcept;
+  /// Replaces `result`'s principal line (from the last search()) by the line that starts with
+  /// the root move `first` instead of the chosen one: `first`, then the most visited moves below
+  /// it while the root's mover decides again at the root frame, with their statistics as
+  /// search() gives them. For a caller that keeps another root move than the search's choice
+  /// (plan stability) and still wants the tree's answer for the decisions after it. False, and
+  /// `result` unchanged, when no tree has `first` as a visited root child. Valid until the
+  /// next search() or clear().
+  bool line_from(const typename G::Move& first, MctscdResult<G>& result) noexcept;
   /// Drops every tree (the next search starts fresh).
   void clear() noexcept;
   const MctscdParams& params() const noexcept { return params_; }
