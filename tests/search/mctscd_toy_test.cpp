@@ -412,6 +412,28 @@ TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
   engine.clear();
   EXPECT_FALSE(engine.line_from(test::TwoPickMove{2}, none));
   EXPECT_EQ(none.line[0].pick, 1);
+  // With one tree per worker (root parallel) and one shared tree: the same answers, and the
+  // line's first visits are the merged root child's.
+  for (const ParallelMode mode : {ParallelMode::kRoot, ParallelMode::kTree}) {
+    MctscdParams q = p;
+    q.threads = 2;
+    q.parallel = mode;
+    Mctscd<test::TwoPickGame> two(g, q);
+    auto ex2 = sched::make_executor(2);
+    const auto r2 = two.search(test::TwoPickState{}, SearchBudget::capped(800), *ex2);
+    ASSERT_EQ(r2.line_length, 2);
+    EXPECT_EQ(r2.line[0].pick, 1);
+    EXPECT_EQ(r2.line[1].pick, 1);
+    auto k2 = r2;
+    ASSERT_TRUE(two.line_from(test::TwoPickMove{2}, k2));
+    ASSERT_EQ(k2.line_length, 2);
+    EXPECT_EQ(k2.line[1].pick, 3);
+    std::uint64_t merged = 0;
+    for (int k = 0; k < r2.n_children; ++k)
+      if (r2.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) merged = r2.children[k].visits;
+    EXPECT_GT(merged, 0u);
+    EXPECT_EQ(k2.line_visits[0], merged);
+  }
 }
 
 TEST(MctscdToy, ParamsValidateNamesTheField) {
