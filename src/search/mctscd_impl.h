@@ -74,8 +74,7 @@ struct Mctscd<G>::Impl {
   double root_value = 0;   // quiet extension: the root's undiscounted value
   int n_workers = 1;
   std::uint64_t searches = 0;  // calls so far: successive searches draw fresh random streams
-  int last_trees = 0;                     // trees of the last search (0: none to read)
-  Player last_root_player = Player::kNone;  // its root's mover
+  int last_trees = 0;  // trees of the last search (0: none to read)
 
   Impl(const G& g, const MctscdParams& p) : game(g), params(p) {
     for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
@@ -706,7 +705,8 @@ bool Mctscd<G>::line_from(const typename G::Move& first, MctscdResult<G>& result
   result.line[0] = first;
   result.line_visits[0] = total;
   result.line_length = 1;
-  im.extend_line(best, im.last_root_player, im.workers[0]->scratch, result);
+  // Every tree's root is the searched root, so each root node's mover is the root's mover.
+  im.extend_line(best, im.node(im.roots[0]).player, im.workers[0]->scratch, result);
   return true;
 }
 
@@ -748,7 +748,6 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   if (chosen != kNullNode) im.principal_line(chosen, root_player, w0.scratch, result);
   else game.most_probable(w0.state, result.root_moves, result.move);  // no iteration finished in time
   im.last_trees = trees;
-  im.last_root_player = root_player;
   result.has_move = true;
   // 5. Statistics.
   im.collect_stats(depth_base, result.stats);

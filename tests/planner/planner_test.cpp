@@ -657,28 +657,36 @@ Snapshot split_army() {
   return s;
 }
 
-// Plans split_army() with `algorithm` for seeds 1..8 (400 iterations each) and counts the
-// plans in which a squad closes in: region ids are positions on the line, so the squad in 2
-// joins the one in 0 through 1. Counted over seeds, as one seed's tie-break is not a property
-// of what is tested. `check(plan)` sees each plan.
-template <class Check>
-int plans_closing_in(const std::string& algorithm, Check&& check) {
-  const Snapshot s = split_army();
-  int together = 0;
+// Plans `s` on `graph` with `algorithm` for seeds 1..8 (400 iterations each) and sums
+// `count(plan, seed)`: counted over seeds, as one seed's tie-break is not a property of what is
+// tested.
+template <class Count>
+int count_over_seeds(const model::RegionGraph& graph, const Snapshot& s, const std::string& algorithm, Count&& count) {
+  int n = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     auto cfg = make_config([&](PlannerConfig& c) {
       c.algorithm = algorithm;
       c.seed = seed;
     });
-    Planner p(test::line_graph(10), cfg);
+    Planner p(graph, cfg);
     const Plan plan = p.plan(s, SearchBudget::capped(400));
-    EXPECT_EQ(plan.orders.size(), 2u);
+    EXPECT_EQ(plan.orders.size(), s.squads.size());
+    n += count(plan, seed);
+  }
+  return n;
+}
+
+// Plans split_army() over the seeds and counts the plans in which a squad closes in: region
+// ids are positions on the line, so the squad in 2 joins the one in 0 through 1. `check(plan)`
+// sees each plan.
+template <class Check>
+int plans_closing_in(const std::string& algorithm, Check&& check) {
+  return count_over_seeds(test::line_graph(10), split_army(), algorithm, [&](const Plan& plan, std::uint64_t) {
     check(plan);
     bool joins = false;
     for (const SquadOrder& o : plan.orders) joins |= o.order == model::Order::kMove && o.target_region == 1;
-    together += joins;
-  }
-  return together;
+    return static_cast<int>(joins);
+  });
 }
 
 // The concentration term of the evaluation. On material alone whether the squads close in is
@@ -691,8 +699,8 @@ TEST(PlannerEvaluation, ConcentrationBringsASplitArmyTogether) {
 
 // A squad no search has chosen a plan for follows `default`: with gather, and a margin that
 // keeps noise-sized differences from overturning it, the squads of the split army come
-// together; with hold the first squad stays and a later one's move is left to chance (it takes
-// the searched line's move).
+// together; with hold they close in only where a searched move happened to win (at most 3 of
+// 8 seeds).
 TEST(PlannerDefaultScript, GatherBringsASplitArmyTogetherHoldLeavesItToChance) {
   EXPECT_EQ(plans_closing_in("mctscd:default=gather,stability_margin=0.01",
                              [](const Plan& plan) {
@@ -706,9 +714,9 @@ TEST(PlannerDefaultScript, GatherBringsASplitArmyTogetherHoldLeavesItToChance) {
 
 // Two squads, each beside an undefended Pylon; plan stability keeps the large squad's hold
 // whatever the search prefers (a margin of 2: never overturned; line_stability off, as the
-// margin would hold the later squad too). With kept_line the small
-// squad takes the tree's answer below the kept hold — it goes for its Pylon — in every seed;
-// without, it keeps its hold too wherever the search preferred another move for the first.
+// margin would hold the later squad too). With kept_line the small squad takes the tree's
+// answer below the kept hold — it goes for its Pylon — in every seed; without, it keeps its
+// hold too wherever the search preferred another move for the first.
 TEST(PlannerKeptLine, LaterSquadsTakeTheTreesAnswerBelowAKeptScript) {
   Snapshot s;
   s.frame = 1000;
@@ -718,24 +726,18 @@ TEST(PlannerKeptLine, LaterSquadsTakeTheTreesAnswerBelowAKeptScript) {
   s.enemies.push_back(unit("Protoss_Pylon", 1, 2));
   s.enemies.push_back(unit("Protoss_Pylon", 1, 10));
   s.enemies.push_back(unit("Protoss_Nexus", 1, 11));
+  const model::RegionGraph line = test::line_graph(12);
   auto raids = [&](const std::string& algorithm) {
-    int n = 0;
-    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-      auto cfg = make_config([&](PlannerConfig& c) {
-        c.algorithm = algorithm;
-        c.seed = seed;
-      });
-      Planner p(test::line_graph(12), cfg);
-      const Plan plan = p.plan(s, SearchBudget::capped(400));
-      EXPECT_EQ(plan.orders.size(), 2u);
+    return count_over_seeds(line, s, algorithm, [&](const Plan& plan, std::uint64_t seed) {
+      int n = 0;
       for (const SquadOrder& o : plan.orders) {
         if (o.squad == 1) {
           EXPECT_EQ(o.script, "hold") << algorithm << " seed " << seed;
         }
         if (o.squad == 2) n += o.target_region == 10;
       }
-    }
-    return n;
+      return n;
+    });
   };
   EXPECT_GE(raids("mctscd:default=hold,stability_margin=2,line_stability=0,kept_line=1"), 7);
   EXPECT_LE(raids("mctscd:default=hold,stability_margin=2,line_stability=0,kept_line=0"), 2);

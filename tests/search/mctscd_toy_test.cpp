@@ -383,27 +383,32 @@ TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
   r.value[0][0] = 0.6, r.value[0][1] = -0.4, r.value[0][2] = 0.1;
   r.value[1][0] = -0.4, r.value[1][1] = -0.3, r.value[1][2] = 0.3;
   const test::TwoPickGame g(r);
-  InlineExecutor ex;
+  // Searches, then checks the chosen line and the line from pick 2; returns the search's result.
+  auto search_and_check = [&](Mctscd<test::TwoPickGame>& engine, Executor& ex, std::uint64_t iterations) {
+    const auto res = engine.search(test::TwoPickState{}, SearchBudget::capped(iterations), ex);
+    EXPECT_EQ(res.line_length, 2);
+    EXPECT_EQ(res.line[0].pick, 1);
+    EXPECT_EQ(res.line[1].pick, 1);
+    auto kept = res;
+    EXPECT_TRUE(engine.line_from(test::TwoPickMove{2}, kept));
+    EXPECT_EQ(kept.line_length, 2);
+    EXPECT_EQ(kept.line[0].pick, 2);
+    EXPECT_EQ(kept.line[1].pick, 3);
+    EXPECT_NEAR(kept.line_move_stat[1].mean, 0.3, 1e-9);
+    EXPECT_NEAR(kept.line_default_stat[1].mean, -0.4, 1e-9);  // pick 1, the default, below pick 2
+    std::uint64_t visits = 0;  // the root child's, merged over the trees
+    for (int k = 0; k < res.n_children; ++k)
+      if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) visits = res.children[k].visits;
+    EXPECT_GT(visits, 0u);
+    EXPECT_EQ(kept.line_visits[0], visits);
+    EXPECT_EQ(kept.move.pick, res.move.pick);  // only the line changes
+    return res;
+  };
   MctscdParams p = toy_params();
   p.pw_c = 100;
+  InlineExecutor ex;
   Mctscd<test::TwoPickGame> engine(g, p);
-  const auto res = engine.search(test::TwoPickState{}, SearchBudget::capped(400), ex);
-  ASSERT_EQ(res.line_length, 2);
-  EXPECT_EQ(res.line[0].pick, 1);
-  EXPECT_EQ(res.line[1].pick, 1);
-  auto kept = res;
-  ASSERT_TRUE(engine.line_from(test::TwoPickMove{2}, kept));
-  ASSERT_EQ(kept.line_length, 2);
-  EXPECT_EQ(kept.line[0].pick, 2);
-  EXPECT_EQ(kept.line[1].pick, 3);
-  EXPECT_NEAR(kept.line_move_stat[1].mean, 0.3, 1e-9);
-  EXPECT_NEAR(kept.line_default_stat[1].mean, -0.4, 1e-9);  // pick 1, the default, below pick 2
-  std::uint64_t visits = 0;
-  for (int k = 0; k < res.n_children; ++k)
-    if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) visits = res.children[k].visits;
-  EXPECT_GT(visits, 0u);
-  EXPECT_EQ(kept.line_visits[0], visits);
-  EXPECT_EQ(kept.move.pick, res.move.pick);  // only the line changes
+  const auto res = search_and_check(engine, ex, 400);
   // A move no tree has, or no tree at all: false, the result untouched.
   auto none = res;
   EXPECT_FALSE(engine.line_from(test::TwoPickMove{7}, none));
@@ -412,27 +417,14 @@ TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
   engine.clear();
   EXPECT_FALSE(engine.line_from(test::TwoPickMove{2}, none));
   EXPECT_EQ(none.line[0].pick, 1);
-  // With one tree per worker (root parallel) and one shared tree: the same answers, and the
-  // line's first visits are the merged root child's.
+  // With one tree per worker (root parallel) and with one shared tree: the same answers.
   for (const ParallelMode mode : {ParallelMode::kRoot, ParallelMode::kTree}) {
     MctscdParams q = p;
     q.threads = 2;
     q.parallel = mode;
     Mctscd<test::TwoPickGame> two(g, q);
     auto ex2 = sched::make_executor(2);
-    const auto r2 = two.search(test::TwoPickState{}, SearchBudget::capped(800), *ex2);
-    ASSERT_EQ(r2.line_length, 2);
-    EXPECT_EQ(r2.line[0].pick, 1);
-    EXPECT_EQ(r2.line[1].pick, 1);
-    auto k2 = r2;
-    ASSERT_TRUE(two.line_from(test::TwoPickMove{2}, k2));
-    ASSERT_EQ(k2.line_length, 2);
-    EXPECT_EQ(k2.line[1].pick, 3);
-    std::uint64_t merged = 0;
-    for (int k = 0; k < r2.n_children; ++k)
-      if (r2.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) merged = r2.children[k].visits;
-    EXPECT_GT(merged, 0u);
-    EXPECT_EQ(k2.line_visits[0], merged);
+    search_and_check(two, *ex2, 800);
   }
 }
 
