@@ -286,6 +286,11 @@ class PortfolioMctscdStrategy final : public Strategy {
                            clearly_better(best->mean, best->stddev, best->visits, current->mean, current->stddev, current->visits,
                                           stability_, stability_margin_);
     if (switch_ok) return;
+    // The plan's value is the kept move's, not that of the move the search would have made.
+    if (current != nullptr && current->visits > 0) {
+      r.value = current->mean;
+      r.move_visits = current->visits;
+    }
     if (kept_line_ && engine_.line_from(keep, r)) return;
     r.line[0] = keep;
     r.line_length = 1;

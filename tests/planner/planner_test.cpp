@@ -736,6 +736,15 @@ TEST(PlannerKeptLine, LaterSquadsTakeTheTreesAnswerBelowAKeptScript) {
         }
         if (o.squad == 2) n += o.target_region == 10;
       }
+      // The plan is valued by the option it keeps (hold), not by the one the search preferred.
+      int chosen = 0;
+      for (const PlanOption& opt : plan.options)
+        if (opt.chosen) {
+          ++chosen;
+          EXPECT_EQ(opt.script, "hold") << algorithm << " seed " << seed;
+          EXPECT_DOUBLE_EQ(plan.value, opt.mean) << algorithm << " seed " << seed;
+        }
+      EXPECT_EQ(chosen, 1) << algorithm << " seed " << seed;
       return n;
     });
   };
