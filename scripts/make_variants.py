@@ -19,6 +19,13 @@ the largest component that lie farthest apart by ground path (region centre to c
 region centre), each side's natural the first region on its path to the other's base.
 
     python3 scripts/make_variants.py --grid-maps data/maps/sc1 [--shift 0]
+
+With --spread N each bundled mirror keeps its own armies, scaled by 1.5, but dealt unit by unit
+into up to N squads a side (mixed types, about equal sizes; at least three units each), placed in
+the N regions of the side's own half nearest its start by ground path (ranked the same way for
+both sides): many small squads spread over the map, where the bundled mirrors have two to four.
+
+    python3 scripts/make_variants.py --spread 8 [--out data/scenarios/variants/spread8]
 """
 import argparse
 import copy
@@ -158,6 +165,63 @@ def grid_variants(args, mirrors):
         write(v, args.out)
 
 
+def start_regions(analysis, map_path):
+    """Region id of each start location (the .starts.txt tiles), in file order: the region with
+    bases whose centre is nearest the start's position."""
+    starts = []
+    with open(map_path.removesuffix(".map") + ".starts.txt") as f:
+        for line in f:
+            if line.strip():
+                x, y = (float(v) for v in line.split()[:2])
+                starts.append((x * 32 + 64, y * 32 + 48))
+    with_bases = [r for r in analysis["regions"] if r["bases"] > 0]
+    return [min(with_bases, key=lambda r: (r["center"][0] - x) ** 2 + (r["center"][1] - y) ** 2)["id"]
+            for x, y in starts]
+
+
+def spread_variants(args, files, mirrors):
+    for path, m in zip(files, mirrors):
+        map_path = os.path.normpath(os.path.join(os.path.dirname(path), m["map"]))
+        analysis = json.loads(subprocess.run([args.staralgo, "map", "analyze", map_path, "--json"], check=True,
+                                             capture_output=True, text=True).stdout)
+        centre = {r["id"]: r["center"] for r in analysis["regions"]}
+        starts = start_regions(analysis, map_path)
+        mine = [starts[side["buildings"][0]["at"]["start"]] for side in m["sides"]]
+        dist = [ground_paths(analysis, r)[0] for r in mine]
+        inf = float("inf")
+        ranked = []
+        for s in range(2):
+            own = [r for r in dist[s] if dist[s][r] < dist[1 - s].get(r, inf)]
+            ranked.append(sorted(own, key=lambda r: (dist[s][r], r)))
+        v = {
+            "name": f"{m['name'].removesuffix('-mirror')}-spread{args.spread}",
+            "description": (f"Variant mirror on {os.path.basename(m['map'])}: {m['name']}'s armies scaled by 1.5 and "
+                            f"dealt into up to {args.spread} squads a side over the side's own half "
+                            f"(scripts/make_variants.py --spread {args.spread})."),
+            "map": os.path.relpath(map_path, args.out),
+            "frame": m["frame"],
+            "frame_limit": m["frame_limit"],
+            "sides": [],
+        }
+        units = [[t for q in side["squads"] for u in scaled(q["units"], 1.5) for t in [u["type"]] * u["count"]]
+                 for side in m["sides"]]
+        n = max(1, min(args.spread, min(len(u) for u in units) // 3, len(ranked[0]), len(ranked[1])))
+        for s in range(2):
+            side = copy.deepcopy(m["sides"][s])
+            deal = [[] for _ in range(n)]
+            for k, t in enumerate(sorted(units[s])):
+                deal[k % n].append(t)
+            side["squads"] = []
+            for i, d in enumerate(deal):
+                counts = {}
+                for t in d:
+                    counts[t] = counts.get(t, 0) + 1
+                side["squads"].append({"id": i + 1, "at": {"position": centre[ranked[s][i]]},
+                                       "units": [{"type": t, "count": c} for t, c in sorted(counts.items())]})
+            v["sides"].append(side)
+        write(v, args.out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     here = os.path.dirname(os.path.abspath(__file__))
@@ -165,11 +229,12 @@ def main():
     ap.add_argument("--out", help="default: data/scenarios/variants/shift<SHIFT>")
     ap.add_argument("--shift", type=int, default=5)
     ap.add_argument("--grid-maps", help="place the armies on these grids instead (see above)")
+    ap.add_argument("--spread", type=int, default=0, help="deal each mirror's armies into up to this many squads (see above)")
     ap.add_argument("--staralgo", default=os.path.join(here, "..", "build", "release", "src", "cli", "staralgo"))
     args = ap.parse_args()
 
     if args.out is None:
-        leaf = f"grid{args.shift}" if args.grid_maps else f"shift{args.shift}"
+        leaf = f"grid{args.shift}" if args.grid_maps else f"spread{args.spread}" if args.spread else f"shift{args.shift}"
         args.out = os.path.join(here, "..", "data", "scenarios", "variants", leaf)
     files = sorted(glob.glob(os.path.join(args.scenarios, "*-mirror.json")))
     mirrors = [json.load(open(f)) for f in files]
@@ -178,6 +243,9 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     if args.grid_maps:
         grid_variants(args, mirrors)
+        return
+    if args.spread:
+        spread_variants(args, files, mirrors)
         return
     for i, target in enumerate(mirrors):
         donor = mirrors[(i + args.shift) % len(mirrors)]
