@@ -3,7 +3,8 @@
 scenarios the planner can play: the generator is deterministic, every variant is a mirror (both
 sides the same army, buildings and production), each one loads and plans, and one game of each
 set is played to its end. The same for the mirrors it places on the bundled grids without start
-locations (`--grid-maps`), whose two bases must also lie apart.
+locations (`--grid-maps`), whose two bases must also lie apart, and for the spread-squad mirrors
+(`--spread 8`), whose squads must each stand in a region of their own with three units or more.
 
 Usage: variants_play.py STARALGO SCRIPTS_DIR SCENARIOS_DIR
 """
@@ -33,6 +34,7 @@ def main() -> int:
     n_mirrors = len(glob.glob(os.path.join(scenarios, "*-mirror.json")))
     sets = [(f"shift {k}", ["--shift", str(k)], n_mirrors) for k in (3, 5)]
     sets.append(("grids", ["--shift", "0", "--grid-maps", grids, "--staralgo", sa], n_grids))
+    sets.append(("spread 8", ["--spread", "8", "--staralgo", sa], n_mirrors))
     for label, extra, expected in sets:
         outs = [os.path.join(tmp, f"{label.replace(' ', '')}-{k}") for k in (0, 1)]
         for out in outs:
@@ -60,6 +62,11 @@ def main() -> int:
             plan = json.loads(r.stdout)["plan"]
             if len(plan) != len(s["sides"][0]["squads"]):
                 failures.append(f"{f}: {len(plan)} orders for {len(s['sides'][0]['squads'])} squads")
+            if label.startswith("spread"):
+                regions = [o["region"] for o in plan]
+                sizes = [sum(u["count"] for u in q["units"]) for q in s["sides"][0]["squads"]]
+                if len(set(regions)) != len(regions) or len(regions) < 3 or min(sizes) < 3:
+                    failures.append(f"{f}: squads in regions {regions} with {sizes} units")
         if files:
             r = subprocess.run([sa, "match", "--scenario", files[0], "--a", "mctscd", "--b", "negamax", "--games", "1",
                                 "--budget-ms", "0", "--iterations", "5", "--json", "--quiet"],
