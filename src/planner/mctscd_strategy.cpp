@@ -78,6 +78,7 @@ const ParamSchema<Settings>& schema() {
                                   {"informed", search::TreePolicy::kInformedEpsilonGreedy}},
                                  [](Settings& x) -> auto& { return x.tree_policy; });
     t.number("c", 0, 100, "UCB1 exploration constant (values are in [-1, 1])", [](Settings& x) -> auto& { return x.engine.exploration_c; });
+    t.number("root_c", -1, 100, "UCB1 exploration constant at the root (-1: c)", [](Settings& x) -> auto& { return x.engine.root_exploration_c; });
     t.number("eps", 0, 1, "exploration probability of the epsilon-greedy policies", [](Settings& x) -> auto& { return x.engine.epsilon; });
     t.number("pw_c", 0.01, 1000, "progressive widening: children allowed = pw_c * visits^pw_alpha",
              [](Settings& x) -> auto& { return x.engine.pw_c; });

@@ -201,13 +201,14 @@ struct Mctscd<G>::Impl {
     const double n_parent =
         std::max(1.0, static_cast<double>(p.visits.load(std::memory_order_relaxed)) + p.vloss.load(std::memory_order_relaxed));
     const double log_n = std::log(n_parent);
+    const double c_explore = p.depth == 0 && params.root_exploration_c >= 0 ? params.root_exploration_c : params.exploration_c;
     std::uint32_t best = kNullNode;
     double best_score = -1e300;
     for (std::uint32_t c = p.first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
       const Node& cn = node(c);
       const double n = static_cast<double>(cn.visits.load(std::memory_order_relaxed)) + cn.vloss.load(std::memory_order_relaxed);
       double score = mean_for(cn, p.player);
-      if (ucb) score = n <= 0 ? 1e9 : score + params.exploration_c * std::sqrt(log_n / n);
+      if (ucb) score = n <= 0 ? 1e9 : score + c_explore * std::sqrt(log_n / n);
       if (score > best_score) {
         best_score = score;
         best = c;

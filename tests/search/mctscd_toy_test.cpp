@@ -428,6 +428,40 @@ TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
   }
 }
 
+TEST(MctscdToy, TheRootsOwnExplorationConstantSpreadsTheRootsVisits) {
+  // Two picks of kMax: first pick 1 is worth 0.6 (below its best answer), first pick 2 0.3.
+  test::TwoPickRules r;
+  r.options[0] = 2;
+  r.options[1] = 3;
+  r.second = Player::kMax;
+  r.value[0][0] = 0.6, r.value[0][1] = -0.4, r.value[0][2] = 0.1;
+  r.value[1][0] = -0.4, r.value[1][1] = -0.3, r.value[1][2] = 0.3;
+  const test::TwoPickGame g(r);
+  InlineExecutor ex;
+  auto worse_visits = [&](double root_c, double c) {
+    MctscdParams p = toy_params();
+    p.pw_c = 100;
+    p.exploration_c = c;
+    p.root_exploration_c = root_c;
+    const auto res = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(400), ex);
+    EXPECT_EQ(res.move.pick, 1) << "root_c " << root_c;
+    EXPECT_EQ(res.line_length, 2);
+    std::uint64_t v = 0;
+    for (int k = 0; k < res.n_children; ++k)
+      if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) v = res.children[k].visits;
+    return v;
+  };
+  // Negative: the same search as with c at the root.
+  EXPECT_EQ(worse_visits(-1, 0.5), worse_visits(0.5, 0.5));
+  // More exploration at the root gives the worse move more visits, with c below unchanged, and
+  // the search still chooses the better one.
+  const std::uint64_t narrow = worse_visits(0.25, 0.5), wide = worse_visits(3.0, 0.5);
+  EXPECT_GT(wide, 2 * narrow);
+  MctscdParams bad;
+  bad.root_exploration_c = std::nan("");
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+}
+
 TEST(MctscdToy, ParamsValidateNamesTheField) {
   MctscdParams p;
   p.epsilon = 2;

@@ -51,6 +51,12 @@ enum class ParallelMode : std::uint8_t { kRoot, kTree };
 struct MctscdParams {
   TreePolicy tree_policy = TreePolicy::kInformedEpsilonGreedy;
   double exploration_c = 0.5;        ///< UCB1 constant (values are in [-1, 1])
+  /// UCB1 constant at the root only (negative: exploration_c). The root's choice is the one the
+  /// caller acts on, so there the search should identify the best move (simple regret) rather
+  /// than keep playing it (cumulative regret), which wants more exploration (Tolpin & Shimony,
+  /// "MCTS based on simple regret", AAAI 2012); plan stability's test between the chosen and the
+  /// current move reads the siblings' visits too.
+  double root_exploration_c = -1.0;
   double epsilon = 0.2;              ///< exploration probability of the epsilon-greedy policies
   double pw_c = 2.0;                 ///< progressive widening: children allowed = pw_c * N^pw_alpha
   double pw_alpha = 0.5;
