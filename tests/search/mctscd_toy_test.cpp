@@ -373,16 +373,21 @@ TEST(MctscdToy, TheLineReportsEachMoveBesideTheDefaultSibling) {
   EXPECT_NEAR(dflt.stddev, 0.0, 1e-6);
 }
 
-TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
-  // Two picks of kMax at the root frame. First pick 1 is best, answered by second pick 1; a
-  // caller that keeps first pick 2 (plan stability) should get pick 3, the best answer to it.
+// Two picks of kMax at the root frame. First pick 1 is best (0.6), answered by second pick 1;
+// below first pick 2 the best answer is pick 3 (0.3).
+test::TwoPickRules better_first_pick() {
   test::TwoPickRules r;
   r.options[0] = 2;
   r.options[1] = 3;
   r.second = Player::kMax;
   r.value[0][0] = 0.6, r.value[0][1] = -0.4, r.value[0][2] = 0.1;
   r.value[1][0] = -0.4, r.value[1][1] = -0.3, r.value[1][2] = 0.3;
-  const test::TwoPickGame g(r);
+  return r;
+}
+
+TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
+  // A caller that keeps first pick 2 (plan stability) should get pick 3, the best answer to it.
+  const test::TwoPickGame g(better_first_pick());
   // Searches, then checks the chosen line and the line from pick 2; returns the search's result.
   auto search_and_check = [&](Mctscd<test::TwoPickGame>& engine, Executor& ex, std::uint64_t iterations) {
     const auto res = engine.search(test::TwoPickState{}, SearchBudget::capped(iterations), ex);
@@ -429,14 +434,7 @@ TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
 }
 
 TEST(MctscdToy, TheRootsOwnExplorationConstantSpreadsTheRootsVisits) {
-  // Two picks of kMax: first pick 1 is worth 0.6 (below its best answer), first pick 2 0.3.
-  test::TwoPickRules r;
-  r.options[0] = 2;
-  r.options[1] = 3;
-  r.second = Player::kMax;
-  r.value[0][0] = 0.6, r.value[0][1] = -0.4, r.value[0][2] = 0.1;
-  r.value[1][0] = -0.4, r.value[1][1] = -0.3, r.value[1][2] = 0.3;
-  const test::TwoPickGame g(r);
+  const test::TwoPickGame g(better_first_pick());
   InlineExecutor ex;
   auto worse_visits = [&](double root_c, double c) {
     MctscdParams p = toy_params();
