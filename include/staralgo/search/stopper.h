@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 
 #include "staralgo/core/budget.h"
@@ -78,11 +79,16 @@ class Stopper {
   }
 
  private:
-  SearchBudget budget_;
+  // Three cache lines: what every worker reads at every check (the budget, the flag), the
+  // counter tree-parallel workers all write, and the timekeeper's own counters, which it writes
+  // at every poll. With the flag on the timekeeper's line, each ++since_ took the line from the
+  // other workers, whose next check took it back: two workers ran 0.90 of the parallel ceiling.
+  static constexpr std::size_t kLine = 64;
+  alignas(kLine) SearchBudget budget_;
   std::atomic<bool> stop_{false};
-  std::atomic<std::uint64_t> claimed_{0};
-  // The timekeeper's own (never touched by other workers).
-  std::uint64_t stride_ = 1, since_ = 0;
+  alignas(kLine) std::atomic<std::uint64_t> claimed_{0};
+  alignas(kLine) std::uint64_t stride_ = 1;  // the timekeeper's own (never touched by other workers)
+  std::uint64_t since_ = 0;
   std::int64_t last_ns_ = 0;
 };
 
