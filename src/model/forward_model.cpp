@@ -154,16 +154,26 @@ RegionId ForwardModel::retreat_target(const GameState& s, int gi) const noexcept
   return best;
 }
 
+// What one enemy group e in g's region adds to g's contact.
+void ForwardModel::note_enemy(const Group& g, const Group& e, Frame now, Contact& c) const noexcept {
+  if (e.count == 0 || !exposed(e, now)) return;
+  c.enemy_here = true;
+  if (can_hurt(g.player, g.type, e.type)) c.can_hit = true;
+  if (e.order != Order::kMove && e.order != Order::kRetreat && can_hurt(e.player, e.type, g.type)) c.threatened = true;
+}
+
 ForwardModel::Contact ForwardModel::contact(const GameState& s, int gi) const noexcept {
   const Group& g = s.group(gi);
-  const Frame now = s.frame();
   Contact c;
-  for (const Group& e : s.groups()) {
-    if (e.player == g.player || e.region != g.region || e.count == 0 || !exposed(e, now)) continue;
-    c.enemy_here = true;
-    if (can_hurt(g.player, g.type, e.type)) c.can_hit = true;
-    if (e.order != Order::kMove && e.order != Order::kRetreat && can_hurt(e.player, e.type, g.type)) c.threatened = true;
-  }
+  for (const Group& e : s.groups())
+    if (e.player != g.player && e.region == g.region) note_enemy(g, e, s.frame(), c);
+  return c;
+}
+
+ForwardModel::Contact ForwardModel::contact_among(const GameState& s, int gi, const std::uint8_t* enemies, int n) const noexcept {
+  const Group& g = s.group(gi);
+  Contact c;
+  for (int k = 0; k < n; ++k) note_enemy(g, s.group(enemies[k]), s.frame(), c);
   return c;
 }
 
@@ -221,16 +231,19 @@ void ForwardModel::add_combatant(const GameState& s, int i, CombatInput& in) con
   c.volley = !(g.flags & Group::kFlagFired);
 }
 
-void ForwardModel::write_back(GameState& s, const CombatInput& in) const noexcept {
+bool ForwardModel::write_back(GameState& s, const CombatInput& in) const noexcept {
+  bool wiped = false;
   for (int side = 0; side < 2; ++side)
     for (int k = 0; k < in.n[side]; ++k) {
       const Combatant& c = in.side[side][k];
       Group& g = s.group(c.group);
       const float cnt = std::max(0.0f, std::round(c.count));
       g.count = static_cast<std::uint16_t>(cnt);
+      wiped |= g.count == 0;
       g.hp = std::max<HitPoints>(1, static_cast<HitPoints>(std::lround(std::max(0.0f, c.hp) * kHpOne)));
       if (!c.volley) g.flags |= Group::kFlagFired;
     }
+  return wiped;
 }
 
 Frame ForwardModel::next_spawn(Frame now) const noexcept {
@@ -278,14 +291,11 @@ CombatResult ForwardModel::resolve_combat(GameState& s, RegionId r, float frames
   return res;
 }
 
-void ForwardModel::play_fight(GameState& s, CombatInput& in, float frames) const noexcept {
+bool ForwardModel::play_fight(GameState& s, CombatInput& in, float frames) const noexcept {
   using detail::FightMemo;
   const std::uint64_t key = memo_id_ ? FightMemo::key(memo_id_, s, in, frames) : 0;
   FightMemo* memo = key ? &FightMemo::local() : nullptr;  // one thread-local lookup per fight
-  if (memo && memo->recall_outcome(key, in)) {
-    write_back(s, in);
-    return;
-  }
+  if (memo && memo->recall_outcome(key, in)) return write_back(s, in);
   std::int16_t built[2][FightMemo::kMaxCombatants];
   if (memo)
     for (int side = 0; side < 2; ++side)
@@ -294,7 +304,7 @@ void ForwardModel::play_fight(GameState& s, CombatInput& in, float frames) const
   served_delays(s, in);
   combat_->simulate(in, frames);
   if (memo) memo->store_outcome(key, built, in);
-  write_back(s, in);
+  return write_back(s, in);
 }
 
 float ForwardModel::fight_length(const GameState& s, CombatInput& in) const noexcept {
@@ -420,11 +430,15 @@ void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> ac
 void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
   RegionId regions[kMaxGroups];
   CombatInput in;  // built once per call (not zeroed), refilled per fight
-  // Each step lists the regions that hold groups, and their groups by index: a direct map from
-  // region to slot + 1, not a search per group. The map is per thread, zero-initialised, and
-  // all zero between steps (each step resets the entries it used), so no call clears its 1 KiB
-  // (that was 1 % of a search's instructions).
-  static thread_local std::uint8_t slot_of_region[kMaxRegions];
+  // Each step marks, per region, the players present — a direct map from region to a byte, not
+  // a search per group — and lists the groups of the contested regions (both players present,
+  // the only ones that can fight; usually none or one) by index. The map is per thread,
+  // zero-initialised and all zero between steps (each step resets the entries it used), so no
+  // call clears its 1 KiB (that was 1 % of a search's instructions). A contested region's entry
+  // holds kContested + its slot while the step lists its groups.
+  static thread_local std::uint8_t mark_of_region[kMaxRegions];
+  constexpr std::uint8_t kContested = 4;
+  static_assert(kContested + kMaxGroups <= 256, "a region's mark is one byte");
   for (int guard = 0; guard < 100000; ++guard) {
     // One pass: is the game over, is anyone ready, and when is the next event.
     const Frame now = s.frame();
@@ -449,45 +463,63 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
     // Fights in every region in contact progress by dt. Only regions holding groups of both
     // players can be in contact (a cheap filter before the pairwise test).
     int nr = 0;
-    // slot_of[i]: group i's slot; slot k: region regions[k], players present[k], groups
-    // members[first[k] .. first[k] + count[k]) in index order.
-    std::uint8_t present[kMaxGroups], slot_of[kMaxGroups], count[kMaxGroups], first[kMaxGroups], members[kMaxGroups];
-    for (int i = 0; i < s.size(); ++i) {
-      const Group& g = s.group(i);
-      std::uint8_t& entry = slot_of_region[g.region];
-      if (entry == 0) entry = static_cast<std::uint8_t>(nr + 1), regions[nr] = g.region, present[nr] = 0, count[nr++] = 0;
-      const int k = entry - 1;
-      present[k] |= static_cast<std::uint8_t>(1u << index_of(g.player));
-      ++count[k];
-      slot_of[i] = k;
+    for (const Group& g : s.groups()) {
+      std::uint8_t& mark = mark_of_region[g.region];
+      if (mark == 0) regions[nr++] = g.region;
+      mark |= static_cast<std::uint8_t>(1u << index_of(g.player));
     }
-    for (int k = 0, at = 0; k < nr; at += count[k++]) first[k] = static_cast<std::uint8_t>(at);
-    {
-      std::uint8_t fill[kMaxGroups];
-      for (int k = 0; k < nr; ++k) fill[k] = first[k];
-      for (int i = 0; i < s.size(); ++i) members[fill[slot_of[i]]++] = static_cast<std::uint8_t>(i);
+    // Slot k: contested region contested[k] (in order of first appearance), its groups
+    // members[first[k] .. first[k] + count[k]) in index order; slot_of[i]: group i's slot, or
+    // kNoSlot outside contested regions.
+    constexpr std::uint8_t kNoSlot = 0xFF;
+    RegionId contested[kMaxGroups];
+    int nc = 0;
+    for (int k = 0; k < nr; ++k) {
+      std::uint8_t& mark = mark_of_region[regions[k]];
+      if (mark == 3) {
+        mark = static_cast<std::uint8_t>(kContested + nc);
+        contested[nc++] = regions[k];
+      } else {
+        mark = 0;
+      }
     }
-    for (int k = 0; k < nr; ++k) slot_of_region[regions[k]] = 0;
-    bool deaths = false;
-    std::uint8_t fought[kMaxGroups];  // fought[k]: region k fought this step
-    for (int k = 0; k < nr && dt > 0; ++k) {
-      fought[k] = 0;
-      if (present[k] != 3 || !in_contact_among(s, members + first[k], count[k])) continue;
-      fought[k] = 1;
-      build_input_among(s, members + first[k], count[k], in);
-      play_fight(s, in, dt);
-      deaths = true;
+    bool fought_any = false, wiped = false;  // a fight was fought; a group was wiped out
+    std::uint8_t slot_of[kMaxGroups], fought[kMaxGroups];  // fought[k]: slot k fought this step
+    if (nc > 0) {
+      std::uint8_t count[kMaxGroups], first[kMaxGroups], members[kMaxGroups];
+      for (int k = 0; k < nc; ++k) count[k] = 0;
+      for (int i = 0; i < s.size(); ++i) {
+        const std::uint8_t mark = mark_of_region[s.group(i).region];
+        slot_of[i] = mark >= kContested ? static_cast<std::uint8_t>(mark - kContested) : kNoSlot;
+        if (slot_of[i] != kNoSlot) ++count[slot_of[i]];
+      }
+      for (int k = 0, at = 0; k < nc; at += count[k++]) first[k] = static_cast<std::uint8_t>(at);
+      {
+        std::uint8_t fill[kMaxGroups];
+        for (int k = 0; k < nc; ++k) fill[k] = first[k];
+        for (int i = 0; i < s.size(); ++i)
+          if (slot_of[i] != kNoSlot) members[fill[slot_of[i]]++] = static_cast<std::uint8_t>(i);
+      }
+      for (int k = 0; k < nc; ++k) mark_of_region[contested[k]] = 0;
+      for (int k = 0; k < nc && dt > 0; ++k) {
+        fought[k] = 0;
+        if (!in_contact_among(s, members + first[k], count[k])) continue;
+        fought[k] = 1;
+        build_input_among(s, members + first[k], count[k], in);
+        wiped |= play_fight(s, in, dt);
+        fought_any = true;
+      }
     }
     // Time served in a fight counts towards the approach delay of the next step; a group not
     // fighting starts afresh.
     if (dt > 0)
       for (int i = 0; i < s.size(); ++i) {
         Group& g = s.group(i);
-        const bool in_fight = fought[slot_of[i]] && exposed(g, now);
+        const bool in_fight = nc > 0 && slot_of[i] != kNoSlot && fought[slot_of[i]] && exposed(g, now);
         g.engaged = in_fight ? static_cast<std::uint8_t>(std::min(255.0f, std::round((2.0f * g.engaged + dt) / 2.0f))) : 0;
         if (!in_fight) g.flags &= static_cast<std::uint8_t>(~Group::kFlagFired);
       }
-    if (deaths) remove_dead(s);
+    if (wiped) remove_dead(s);
     s.set_frame(next);
     if (capped) return;
 
@@ -495,12 +527,13 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
     int nd = 0;
     const bool spawned = !production_.empty() && spawn(s, next);
     bool completed = spawned;
+    bool someone_ready = false;  // a unit group's order ended now: the next pass would return
     for (Group& g : s.groups()) {
       if ((g.order == Order::kMove || g.order == Order::kRetreat) && g.start + params_.disengage_frames == next &&
           std::find(regions, regions + nd, g.region) == regions + nd)
         regions[nd++] = g.region;  // it just left the fight in its source region
       if (g.is_building() || g.end > next) continue;
-      completed = true;
+      completed = someone_ready = true;
       if (g.order == Order::kMove || g.order == Order::kRetreat) {
         if (std::find(regions, regions + nd, g.target) == regions + nd) regions[nd++] = g.target;
         g.region = g.target;
@@ -520,7 +553,10 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
     }
     // Groups can only become mergeable when an order completed or a fight changed them, and
     // buildings only when one was produced.
-    if (completed || deaths) s.merge_groups(spawned);
+    if (completed || fought_any) s.merge_groups(spawned);
+    // A group ready now stays ready through the merge (a merged group ends at the earlier end):
+    // return without the next step's first pass, which would find it and return.
+    if (someone_ready) return;
   }
 }
 

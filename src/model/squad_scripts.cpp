@@ -48,6 +48,7 @@ ScriptPortfolio::ScriptPortfolio(const ForwardModel& model, ScriptParams params)
 // per-region table, so building it costs O(groups), not O(regions).
 struct ScriptPortfolio::Situation {
   static constexpr std::uint8_t kOwnBuilding = 1, kEnemy = 2, kOwnMobile = 4;
+  Player player = Player::kNone;  ///< whose side the flags and enemy lists take
   int n = 0;
   RegionId region[kMaxGroups];
   std::uint8_t flags[kMaxGroups];
@@ -64,6 +65,7 @@ struct ScriptPortfolio::Situation {
 };
 
 void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) const noexcept {
+  out.player = p;
   out.n = 0;
   // Region -> entry through a small open-addressed table (at most kMaxGroups regions, so it is
   // at most half full): a linear search of the entries per group was 3 % of a search's
@@ -210,13 +212,15 @@ double ScriptPortfolio::ratio_at(const GameState& s, const Squad& q, RegionId r)
 RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q, const Situation& sit, bool& fight) const noexcept {
   fight = true;
   const float* from_here = model_->graph().distances_from(q.flyer, q.region);
+  // The distance test comes first: `accept` may cost a strength ratio (memoised in `sit`, so
+  // asking it only of regions that would win on distance changes no answer).
   auto nearest = [&](auto&& accept) {
     RegionId best = kNoRegion;
     float best_d = kUnreachable;
     for (int k = 0; k < sit.n; ++k) {
-      if (!accept(k)) continue;
       const float d = from_here[sit.region[k]];
-      if (d < best_d || (d == best_d && best != kNoRegion && sit.region[k] < best)) best_d = d, best = sit.region[k];
+      if (!(d < best_d || (d == best_d && best != kNoRegion && sit.region[k] < best))) continue;
+      if (accept(k)) best_d = d, best = sit.region[k];
     }
     return best;
   };
@@ -303,6 +307,21 @@ Action ScriptPortfolio::member_action(const GameState& s, int gi, bool fight, Re
   return member_action(s, gi, fight, goal, facts);
 }
 
+// ForwardModel::contact from the situation's list of the enemies in the member's region instead
+// of a scan of every group (the situation has made that scan once for the whole squad).
+void ScriptPortfolio::contact_from(const GameState& s, const Situation& sit, int gi, MemberFacts& facts) const noexcept {
+  const Group& g = s.group(gi);
+  if (g.player != sit.player) return;  // another side's view: member_action scans
+  int k = 0;
+  while (k < sit.n && sit.region[k] != g.region) ++k;
+  if (k == sit.n) return;
+  std::uint8_t enemies[kMaxGroups];
+  int n = 0;
+  for (int ei = sit.enemy_head[k]; ei != 0xFF; ei = sit.enemy_next[ei]) enemies[n++] = static_cast<std::uint8_t>(ei);
+  facts.contact = model_->contact_among(s, gi, enemies, n);
+  facts.contact_known = true;
+}
+
 Action ScriptPortfolio::member_action(const GameState& s, int gi, bool fight, RegionId goal, MemberFacts& facts) const noexcept {
   // action_for(legal_actions(...)) without building the list: the retreat target (a quadratic
   // scan) is looked up only when the answer can be a retreat. A test holds the two equal.
@@ -369,7 +388,11 @@ bool ScriptPortfolio::option_for(const GameState& s, const Squad& q, Script scri
   bool fight = true;
   const RegionId goal = goal_of(script, s, q, sit, fight);
   if (goal == kNoRegion) return false;
-  for (int m = 0; m < q.n; ++m) actions[m] = member_action(s, q.members[m], fight, goal);
+  for (int m = 0; m < q.n; ++m) {
+    MemberFacts facts;
+    if (script != Script::kHold) contact_from(s, sit, q.members[m], facts);
+    actions[m] = member_action(s, q.members[m], fight, goal, facts);
+  }
   out = ScriptOption{script, fight, goal, static_cast<std::uint8_t>(1u << sc)};
   return true;
 }
@@ -379,13 +402,29 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
   Situation sit;
   situation(s, q.player, sit);
   Scratch<MemberFacts, kMaxGroups> facts;
-  for (int m = 0; m < q.n; ++m) facts[m] = MemberFacts{};
+  for (int m = 0; m < q.n; ++m) {
+    facts[m] = MemberFacts{};
+    if (!s.group(q.members[m]).is_building()) contact_from(s, sit, q.members[m], facts[m]);
+  }
   int n = 0;
+  // The (goal, fight) of each script seen so far and the option that stands for it: a member's
+  // action depends on nothing else, so a repeated pair joins its option without recomputing.
+  RegionId seen_goal[kScriptCount];
+  bool seen_fight[kScriptCount];
+  int seen_option[kScriptCount];
+  int n_seen = 0;
   for (int sc = 1; sc < kScriptCount; ++sc) {
     if (!(params_.enabled & (1u << sc))) continue;
     bool fight = true;
     const RegionId goal = goal_of(static_cast<Script>(sc), s, q, sit, fight);
     if (goal == kNoRegion) continue;
+    int repeat = -1;
+    for (int k = 0; k < n_seen && repeat < 0; ++k)
+      if (seen_goal[k] == goal && seen_fight[k] == fight) repeat = seen_option[k];
+    if (repeat >= 0) {
+      out[repeat].scripts |= static_cast<std::uint8_t>(1u << sc);
+      continue;
+    }
     Action* mine = actions + n * q.n;
     for (int m = 0; m < q.n; ++m) mine[m] = member_action(s, q.members[m], fight, goal, facts[m]);
     // The same actions as an earlier option: that option stands for this script too.
@@ -396,6 +435,7 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
       for (int m = 0; m < q.n && eq; ++m) eq = theirs[m] == mine[m];
       if (eq) same = o;
     }
+    seen_goal[n_seen] = goal, seen_fight[n_seen] = fight, seen_option[n_seen++] = same >= 0 ? same : n;
     if (same >= 0) {
       out[same].scripts |= static_cast<std::uint8_t>(1u << sc);
       continue;

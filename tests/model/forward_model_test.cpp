@@ -243,6 +243,46 @@ TEST(Evaluation, ConcentrationValuesAnArmyStandingTogether) {
   EXPECT_THROW(DestroyScoreEvaluation{bad}, InvalidArgument);
 }
 
+// contact_among (the enemies of the group's region given as a list, in any order) answers what
+// contact's scan of every group answers, along random playouts with fights and moves under way.
+TEST(ForwardModel, ContactAmongAListOfTheRegionsEnemiesIsContact) {
+  ModelFixture f;
+  int compared = 0, fighting = 0;
+  for (int seed = 0; seed < 40; ++seed) {
+    Rng rng(seed);
+    GameState s = f.typical();
+    ChoiceSet cs;
+    JointAction j;
+    const Frame horizon = s.frame() + 2880;
+    for (int steps = 0; steps < 200; ++steps) {
+      for (int i = 0; i < s.size(); ++i) {
+        std::uint8_t enemies[kMaxGroups];
+        int n = 0;
+        for (int e = s.size() - 1; e >= 0; --e)  // reversed, as the scripts' lists run
+          if (s.group(e).player != s.group(i).player && s.group(e).region == s.group(i).region)
+            enemies[n++] = static_cast<std::uint8_t>(e);
+        const ForwardModel::Contact a = f.fm->contact(s, i), b = f.fm->contact_among(s, i, enemies, n);
+        ASSERT_EQ(a.enemy_here, b.enemy_here) << "seed " << seed << " group " << i;
+        ASSERT_EQ(a.can_hit, b.can_hit) << "seed " << seed << " group " << i;
+        ASSERT_EQ(a.threatened, b.threatened) << "seed " << seed << " group " << i;
+        ++compared;
+        fighting += a.fighting();
+      }
+      const Player p = f.fm->to_move(s);
+      if (p == Player::kNone) {
+        if (f.fm->terminal(s) || s.frame() >= horizon) break;
+        f.fm->advance(s, horizon);
+        continue;
+      }
+      collect_choices(*f.fm, s, p, cs);
+      sample_uniform(cs, rng, j);
+      apply_joint(*f.fm, s, cs, j);
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(fighting, 50);  // the comparison saw groups in contact, not only quiet ones
+}
+
 // Conformance over many random playouts: time is monotone, counts never grow, playouts end.
 TEST(ForwardModel, RandomPlayoutInvariants) {
   ModelFixture f;
@@ -279,6 +319,8 @@ TEST(ForwardModel, RandomPlayoutInvariants) {
       apply_joint(*f.fm, s, cs, j);
       f.fm->advance(s, horizon);
       ASSERT_GE(s.frame(), before);
+      // advance stops at a decision point: someone may act, or the game is over, or the horizon.
+      ASSERT_TRUE(f.fm->to_move(s) != Player::kNone || f.fm->terminal(s) || s.frame() >= horizon) << "seed " << seed;
       for (const Group& g : s.groups()) {
         ASSERT_GT(g.count, 0);
         ASSERT_GT(g.hp, 0);

@@ -119,6 +119,9 @@ class ForwardModel {
     bool fighting() const noexcept { return enemy_here && (can_hit || threatened); }
   };
   Contact contact(const GameState& s, int g) const noexcept;
+  /// contact() when the other player's groups in g's region are known: `enemies` lists them
+  /// (any order; groups of g's player or elsewhere must not be in it), so no scan of the state.
+  Contact contact_among(const GameState& s, int g, const std::uint8_t* enemies, int n) const noexcept;
   /// Legal actions of group `g` (ready or not) into `out` (kMaxActionsPerGroup); returns count >= 1.
   int legal_actions(const GameState& s, int g, Action* out) const noexcept;
   /// Issues new orders to some of `p`'s ready groups and sets the end frames (Attack lengths from
@@ -145,6 +148,7 @@ class ForwardModel {
 
  private:
   bool exposed(const Group& g, Frame now) const noexcept;
+  void note_enemy(const Group& g, const Group& e, Frame now, Contact& c) const noexcept;
   bool can_hurt(Player attacker_owner, UnitTypeId attacker, UnitTypeId target) const noexcept {
     return damage_.dpf(attacker_owner, attacker, target) > 0;
   }
@@ -154,13 +158,15 @@ class ForwardModel {
   int build_input_among(const GameState& s, const std::uint8_t* idx, int n, CombatInput& in) const noexcept;
   bool in_contact_among(const GameState& s, const std::uint8_t* idx, int n) const noexcept;
   void add_combatant(const GameState& s, int g, CombatInput& in) const noexcept;
-  void write_back(GameState& s, const CombatInput& in) const noexcept;
+  /// Writes fight `in`'s survivors into `s`; true when a group was wiped out (count 0).
+  bool write_back(GameState& s, const CombatInput& in) const noexcept;
   /// After prepare(): delays shortened by the time each group has already fought.
   static void served_delays(const GameState& s, CombatInput& in) noexcept;
   void schedule_attacks(GameState& s, RegionId r) const noexcept;
   /// Prepares fight `in` (built from `s`, in build order) and plays it for `frames` (<= 0: to
-  /// its end) into `s`, or writes back the memo's outcome of the same fight.
-  void play_fight(GameState& s, CombatInput& in, float frames) const noexcept;
+  /// its end) into `s`, or writes back the memo's outcome of the same fight. True when a group
+  /// was wiped out (remove_dead has work to do).
+  bool play_fight(GameState& s, CombatInput& in, float frames) const noexcept;
   /// The frames until fight `in` (built from `s`) is decided, from the memo or the combat model.
   float fight_length(const GameState& s, CombatInput& in) const noexcept;
   void remove_dead(GameState& s) const noexcept;

@@ -107,6 +107,7 @@ class ScriptPortfolio {
   struct Situation;
   struct MemberFacts;
   Action member_action(const GameState& s, int g, bool fight, RegionId goal, MemberFacts& facts) const noexcept;
+  void contact_from(const GameState& s, const Situation& sit, int g, MemberFacts& facts) const noexcept;
   void situation(const GameState& s, Player p, Situation& out) const noexcept;
   /// The neighbour of `from` (by movement class, within legal_actions' cap) nearest `goal`, or
   /// kNoRegion when none is nearer than `from`.
