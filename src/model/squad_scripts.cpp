@@ -58,6 +58,9 @@ struct ScriptPortfolio::Situation {
   /// does not scan every group.
   std::uint8_t enemy_head[kMaxGroups];
   std::uint8_t enemy_next[kMaxGroups];
+  /// The own groups there (buildings too), listed the same way: own_head[entry], own_next[group].
+  std::uint8_t own_head[kMaxGroups];
+  std::uint8_t own_next[kMaxGroups];
   // Per-squad memos, filled on first use by goal_of (the scripts of one squad ask the same
   // questions of the same regions): can the squad hurt an enemy there, its strength ratio there.
   mutable std::int8_t hurt[kMaxGroups];  ///< -1 unknown, else 0 / 1
@@ -88,17 +91,22 @@ void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) co
       out.hurt[k] = -1;
       out.ratio[k] = std::numeric_limits<double>::quiet_NaN();
       out.enemy_head[k] = 0xFF;
+      out.own_head[k] = 0xFF;
       ++out.n;
     }
     if (g.player != p) {
       out.flags[k] |= Situation::kEnemy;
       out.enemy_next[i] = out.enemy_head[k];
       out.enemy_head[k] = static_cast<std::uint8_t>(i);
-    } else if (g.is_building()) {
-      out.flags[k] |= Situation::kOwnBuilding;
     } else {
-      out.flags[k] |= Situation::kOwnMobile;
-      out.own_pool[k] += static_cast<float>(hp_to_points(g.hp)) * g.count;
+      out.own_next[i] = out.own_head[k];
+      out.own_head[k] = static_cast<std::uint8_t>(i);
+      if (g.is_building()) {
+        out.flags[k] |= Situation::kOwnBuilding;
+      } else {
+        out.flags[k] |= Situation::kOwnMobile;
+        out.own_pool[k] += static_cast<float>(hp_to_points(g.hp)) * g.count;
+      }
     }
   }
 }
@@ -190,22 +198,25 @@ double ScriptPortfolio::strength_ratio(const GameState& s, const std::int16_t* o
   return mine / yours;
 }
 
-double ScriptPortfolio::ratio_at(const GameState& s, const Squad& q, RegionId r) const noexcept {
+double ScriptPortfolio::ratio_at(const GameState& s, const Squad& q, const Situation& sit, int k) const noexcept {
+  // The squad against the enemies of region entry k, with the own groups standing there (not
+  // moving) on the squad's side. The situation's lists name them without a scan of every group;
+  // they run in decreasing index order, and are reversed so that the strength sums run in
+  // increasing index order, as a scan's would.
   std::int16_t ours[kMaxGroups], theirs[kMaxGroups];
   int no = 0, nt = 0;
   for (int m = 0; m < q.n; ++m) ours[no++] = q.members[m];
-  for (int i = 0; i < s.size(); ++i) {
-    const Group& g = s.group(i);
-    if (g.region != r || g.count == 0) continue;
-    if (g.player != q.player) {
-      theirs[nt++] = static_cast<std::int16_t>(i);
-    } else if (!moving(g)) {
-      bool member = false;
-      for (int m = 0; m < q.n && !member; ++m) member = q.members[m] == i;
-      if (!member) ours[no++] = static_cast<std::int16_t>(i);
-    }
-  }
+  for (int ei = sit.enemy_head[k]; ei != 0xFF; ei = sit.enemy_next[ei]) theirs[nt++] = static_cast<std::int16_t>(ei);
   if (nt == 0) return std::numeric_limits<double>::infinity();
+  std::reverse(theirs, theirs + nt);
+  const int first_friend = no;
+  for (int oi = sit.own_head[k]; oi != 0xFF; oi = sit.own_next[oi]) {
+    if (moving(s.group(oi))) continue;
+    bool member = false;
+    for (int m = 0; m < q.n && !member; ++m) member = q.members[m] == oi;
+    if (!member) ours[no++] = static_cast<std::int16_t>(oi);
+  }
+  std::reverse(ours + first_friend, ours + no);
   return strength_ratio(s, ours, no, theirs, nt);
 }
 
@@ -240,7 +251,7 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
     return hurt;
   };
   auto ratio_of = [&](int k) {
-    if (std::isnan(sit.ratio[k])) sit.ratio[k] = ratio_at(s, q, sit.region[k]);
+    if (std::isnan(sit.ratio[k])) sit.ratio[k] = ratio_at(s, q, sit, k);
     return sit.ratio[k];
   };
   auto fall_back = [&] {

@@ -113,7 +113,9 @@ class ScriptPortfolio {
   /// kNoRegion when none is nearer than `from`.
   RegionId step_towards(bool flyer, RegionId from, RegionId goal) const noexcept;
   RegionId goal_of(Script sc, const GameState& s, const Squad& q, const Situation& sit, bool& fight) const noexcept;
-  double ratio_at(const GameState& s, const Squad& q, RegionId r) const noexcept;
+  /// strength_ratio of squad q (with the own groups standing there) against the enemies of the
+  /// situation's region entry k; +inf when there are none.
+  double ratio_at(const GameState& s, const Squad& q, const Situation& sit, int k) const noexcept;
 
   const ForwardModel* model_;
   ScriptParams params_;

@@ -4,7 +4,8 @@
 //
 // Durations: after a move time may not advance at once; `to_move` answers Player::kNone when
 // nobody may act (always in a terminal state: a player to move means the game goes on), and
-// `advance` moves time to the next decision point (or a frame limit).
+// `advance` moves time to the next decision point (or a frame limit). `advance` leaves a
+// terminal state unchanged: a playout asks `terminal` only after an `advance` that moved no time.
 // Simultaneous decisions are sequentialised by the game itself (its to_move already applies the
 // first-mover rule), so the algorithms see alternating-or-repeating movers and must not assume
 // strict alternation. A joint action is one `Move`; `Moves` is the caller-owned buffer of the

@@ -33,11 +33,14 @@ bool play_out(const G& game, typename G::State& s, typename G::Moves& moves, typ
     if (stop()) return false;
     if (game.frame(s) >= limit) break;
     // A player to move means the game is not over (to_move answers kNone in a terminal state),
-    // so terminal() — another scan — is asked only when nobody may move.
+    // so terminal() — another scan — is asked only when nobody may move; and since advance()
+    // leaves a terminal state as it is (the concept's promise), only when advance() moved no
+    // time: a state it moved on from was not terminal.
     const Player p = game.to_move(s);
     if (p == Player::kNone) {
-      if (game.terminal(s)) break;
+      const Frame before = game.frame(s);
       game.advance(s, limit);
+      if (game.frame(s) == before && game.terminal(s)) break;
       continue;
     }
     if constexpr (HasPlayoutStep<G>) {
