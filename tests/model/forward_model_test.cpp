@@ -300,6 +300,13 @@ TEST(ForwardModel, RandomPlayoutInvariants) {
     while (steps < 5000) {
       Player p = f.fm->to_move(s);
       if (p == Player::kNone) {
+        if (f.fm->terminal(s)) {
+          // The game concept's promise, on which play_out relies: advance leaves a terminal state
+          // as it is.
+          GameState after = s;
+          f.fm->advance(after, horizon);
+          ASSERT_TRUE(after == s) << "seed " << seed;
+        }
         if (f.fm->terminal(s) || s.frame() >= horizon) break;
         const Frame before = s.frame();
         f.fm->advance(s, horizon);
@@ -338,6 +345,48 @@ TEST(ForwardModel, RandomPlayoutInvariants) {
     EXPECT_TRUE(std::isfinite(v));
     EXPECT_LE(std::fabs(v), 1.0);
   }
+}
+
+// The game concept's promise that play_out relies on (it asks terminal() only after an advance
+// that moved no time): advance leaves a terminal state as it is — one side gone, only buildings
+// left, and a game that ended in a wipe.
+TEST(ForwardModel, AdvanceLeavesATerminalStateAsItIs) {
+  ModelFixture f;
+  const Frame horizon = 20000;
+  GameState one_side;
+  one_side.set_frame(8000);
+  f.add(one_side, Player::kMax, "Terran_Marine", 4, 0);
+  f.add(one_side, Player::kMax, "Terran_Command_Center", 1, 1);
+  GameState buildings;
+  buildings.set_frame(8000);
+  f.add(buildings, Player::kMax, "Terran_Command_Center", 1, 0);
+  f.add(buildings, Player::kMin, "Zerg_Hatchery", 1, 2);
+  GameState wipe;
+  wipe.set_frame(8000);
+  f.add(wipe, Player::kMax, "Terran_Marine", 12, 0);
+  f.add(wipe, Player::kMin, "Zerg_Zergling", 2, 0);
+  ChoiceSet cs;
+  JointAction j;
+  Rng rng(5);
+  for (int steps = 0; steps < 500 && !f.fm->terminal(wipe) && wipe.frame() < horizon; ++steps) {
+    const Player p = f.fm->to_move(wipe);
+    if (p == Player::kNone) {
+      f.fm->advance(wipe, horizon);
+      continue;
+    }
+    collect_choices(*f.fm, wipe, p, cs);
+    sample_uniform(cs, rng, j);
+    apply_joint(*f.fm, wipe, cs, j);
+  }
+  for (const GameState* t : {&one_side, &buildings, &wipe}) {
+    ASSERT_TRUE(f.fm->terminal(*t));
+    EXPECT_EQ(f.fm->to_move(*t), Player::kNone);
+    GameState after = *t;
+    f.fm->advance(after, horizon);
+    EXPECT_TRUE(after == *t);
+    EXPECT_EQ(after.frame(), t->frame());
+  }
+  EXPECT_EQ(wipe.unit_count(Player::kMin), 0);  // the fight ran to its end
 }
 
 TEST(Evaluation, DefinedWhenBothArmiesAreGone) {
