@@ -161,9 +161,11 @@ float time_to_kill(const char* attacker, int attackers, const char* victim, int 
 }
 
 // Melee units walk to their next victim after each kill: four Zealots (speed 4 px/frame) cutting
-// down ten Marines (17 px wide) spend 17 / 4 = 4.25 frames per kill walking — ten kills, the
-// last needs no walk after it but the first volley saves none either — while Marines shooting
-// Zealots keep firing at the next unit in range.
+// down ten Marines (17 px wide) spend 17 / 4 = 4.25 frames per kill walking, for the Zealots that
+// stood around the victim — a Zealot's attack (2 x 8) needs three to kill a 40-HP Marine, so
+// three of the four walk, the fourth strikes the next Marine (no overkill): 0.75 of a walk per
+// kill, ten kills, the last needs no walk after it but the first volley saves none either. Marines
+// shooting Zealots keep firing at the next unit in range.
 TEST(RetargetWalk, MeleeUnitsWalkToTheirNextVictimRangedUnitsDoNot) {
   CombatParams off;
   off.retarget_range_px = 0;
@@ -171,12 +173,31 @@ TEST(RetargetWalk, MeleeUnitsWalkToTheirNextVictimRangedUnitsDoNot) {
   const float standing = time_to_kill("Protoss_Zealot", 4, "Terran_Marine", 10, off);
   const float walk = static_cast<float>(cat().by_name("Terran_Marine").width_px) / cat().by_name("Protoss_Zealot").top_speed_px_per_frame;
   EXPECT_GT(walk, 4.0f);
-  EXPECT_NEAR(walking - standing, 10 * walk, 1.5f * walk);
+  EXPECT_NEAR(walking - standing, 10 * 0.75f * walk, 1.5f * walk);
   EXPECT_EQ(time_to_kill("Terran_Marine", 10, "Protoss_Zealot", 4, {}), time_to_kill("Terran_Marine", 10, "Protoss_Zealot", 4, off));
-  // A large group shares the walk: only the units around the victim (retarget_ring) stop.
+  // A large group shares the walk: only the units around the victim stop.
   const float crowd = time_to_kill("Protoss_Zealot", 24, "Terran_Marine", 10, {}) - time_to_kill("Protoss_Zealot", 24, "Terran_Marine", 10, off);
   EXPECT_GT(crowd, 0.0f);
   EXPECT_LT(crowd, 10 * walk * 0.5f);
+}
+
+// Around one victim stand at most retarget_ring attackers and no more than the attacks it takes
+// to kill it. An Ultralisk kills a Marine in two blows, so a ring of two or of six walks the
+// same; a Zergling needs eight, so there the ring decides how many walk.
+TEST(RetargetWalk, NoMoreAttackersWalkThanTheKillTakes) {
+  CombatParams two, six;
+  two.retarget_ring = 2;
+  six.retarget_ring = 6;
+  EXPECT_EQ(time_to_kill("Zerg_Ultralisk", 4, "Terran_Marine", 12, two), time_to_kill("Zerg_Ultralisk", 4, "Terran_Marine", 12, six));
+  EXPECT_LT(time_to_kill("Zerg_Zergling", 6, "Terran_Marine", 12, two), time_to_kill("Zerg_Zergling", 6, "Terran_Marine", 12, six));
+  // Two Ultralisks both walk after every kill; of four, two do (the other two are striking the
+  // next Marine), so the walk adds half as much time to the fight.
+  CombatParams off;
+  off.retarget_range_px = 0;
+  const float walk2 = time_to_kill("Zerg_Ultralisk", 2, "Terran_Marine", 12, {}) - time_to_kill("Zerg_Ultralisk", 2, "Terran_Marine", 12, off);
+  const float walk4 = time_to_kill("Zerg_Ultralisk", 4, "Terran_Marine", 12, {}) - time_to_kill("Zerg_Ultralisk", 4, "Terran_Marine", 12, off);
+  EXPECT_GT(walk4, 0.0f);
+  EXPECT_NEAR(walk4, walk2 / 2, walk2 * 0.2f);
 }
 
 TEST(RetargetWalk, BadParametersAreNamed) {

@@ -38,17 +38,28 @@ class DecreasedDpf final : public CombatModel {
   // Short-range groups walk to their next victim after each kill: the walk (the victim's width
   // over the attacker's speed, for the share of the group that stood around it) is folded into
   // the rate as a duty cycle — kill time / (kill time + walk) — so the rule has no memory and a
-  // fight cut into steps loses nothing at the cuts.
-  float walking_rate(const CombatInput& in, int s, const Combatant& a, const Combatant& victim, float rate) const noexcept {
+  // fight cut into steps loses nothing at the cuts. `unit_dpf` is one attacker's effective rate
+  // against the victim (DamageTable::dpf).
+  float walking_rate(const CombatInput& in, int s, const Combatant& a, const Combatant& victim, float unit_dpf,
+                     float rate) const noexcept {
     if (params_.retarget_range_px <= 0 || rate <= 0) return rate;
     if (in.table->range_px(static_cast<Player>(s), a.type, victim.type) > params_.retarget_range_px) return rate;
     const UnitType& v = in.table->catalog().type(victim.type);
     const float speed = in.table->speed(static_cast<Player>(s), a.type);
     if (v.width_px <= 0 || speed <= 0) return rate;
-    const float walk = static_cast<float>(v.width_px) / speed * std::min(1.0f, params_.retarget_ring / a.count);
     // The kill time of a fresh victim, not of the wounded average: a fight advanced in small
     // steps spreads its damage over the group's average, which must not slow the duty cycle.
     const float pool = static_cast<float>(std::max(1, v.max_pool()));
+    // Around one victim stand at most `retarget_ring` attackers, and no more than the attacks it
+    // takes to kill it: the model spends no damage past a kill (no overkill), so the rest of
+    // the group strikes other victims and walks only after its own kills. Two Ultralisks kill a
+    // Marine with one blow each; a third and fourth strike the next Marine instead of walking
+    // with them. (The effective rate is pool / (attacks x cooldown), so the attacks are exact.)
+    const Weapon* w = in.table->weapon(a.type, victim.type);
+    const float cooldown = static_cast<float>(w ? std::max(1, w->cooldown_frames) : 1);
+    const float attacks = unit_dpf > 0 ? std::max(1.0f, std::round(pool / (unit_dpf * cooldown))) : params_.retarget_ring;
+    const float ring = std::min(params_.retarget_ring, attacks);
+    const float walk = static_cast<float>(v.width_px) / speed * std::min(1.0f, ring / a.count);
     return rate * pool / (pool + rate * walk);
   }
 
@@ -125,7 +136,7 @@ class DecreasedDpf final : public CombatModel {
             a.volley = false;
             any_volley = true;
           }
-          rate[o][target] += walking_rate(in, s, a, in.side[o][target], a.count * d * mult);
+          rate[o][target] += walking_rate(in, s, a, in.side[o][target], d, a.count * d * mult);
         }
       }
       if (any_volley) {
