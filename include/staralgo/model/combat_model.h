@@ -51,7 +51,9 @@ struct CombatParams {
   /// victim, folded into its rate as a duty cycle (no memory between calls). 0 turns it off.
   /// Units with reach keep firing at the next unit in range.
   float retarget_range_px = 32.0f;
-  /// Attackers that stand around one victim: a group's share of the walk is min(1, ring / count).
+  /// Most attackers that stand around one victim. Fewer do when the victim dies in fewer
+  /// attacks (no overkill: the rest strike another), so a group's share of the walk is
+  /// min(1, min(ring, attacks to kill the victim) / count).
   float retarget_ring = 6.0f;
   /// Extra units hit by one splash attack per additional unit in the target group, times 0..1.
   /// 0 turns splash off (SparCraft's rules); Brood War's clumped armies sit near 0.25.
