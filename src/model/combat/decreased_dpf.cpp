@@ -57,7 +57,8 @@ class DecreasedDpf final : public CombatModel {
     // with them. (The effective rate is pool / (attacks x cooldown), so the attacks are exact.)
     const Weapon* w = in.table->weapon(a.type, victim.type);
     const float cooldown = static_cast<float>(w ? std::max(1, w->cooldown_frames) : 1);
-    const float attacks = unit_dpf > 0 ? std::max(1.0f, std::round(pool / (unit_dpf * cooldown))) : params_.retarget_ring;
+    // unit_dpf > 0: rate > 0 comes from it.
+    const float attacks = std::max(1.0f, std::round(pool / (unit_dpf * cooldown)));
     const float ring = std::min(params_.retarget_ring, attacks);
     const float walk = static_cast<float>(v.width_px) / speed * std::min(1.0f, ring / a.count);
     return rate * pool / (pool + rate * walk);
