@@ -55,6 +55,10 @@ void add_portfolio_keys(ParamSchema<S>& schema, ActionsField actions, PortfolioF
               [portfolio](S& s) -> auto& { return portfolio(s).steady_holds; });
   schema.flag("settle", "values are read after the fights under way are played to their end",
               [portfolio](S& s) -> auto& { return portfolio(s).settle_fights; });
+  schema.template choice<model::ScriptParams::Merge>(
+      "merge", "which scripts share one option: those whose actions now coincide, those with the same goal, or none",
+      {{"actions", model::ScriptParams::Merge::kActions}, {"goals", model::ScriptParams::Merge::kGoals}, {"none", model::ScriptParams::Merge::kNone}},
+      [portfolio](S& s) -> auto& { return portfolio(s).scripts.merge; });
   schema.number("raid_margin", 0.1, 100, "raid: our strength must exceed the defenders' by this factor",
                 [portfolio](S& s) -> auto& { return portfolio(s).scripts.raid_margin; });
   schema.number("engage_margin", 0.1, 100, "engage: attack when our strength ratio is at least this",

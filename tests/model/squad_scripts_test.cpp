@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -94,6 +95,62 @@ TEST(SquadScripts, InContactASquadCanOnlyFightOrLeave) {
   ASSERT_EQ(n, 2);
   EXPECT_EQ(acts[0].order, Order::kAttack);
   EXPECT_EQ(acts[1].order, Order::kRetreat);
+}
+
+TEST(SquadScripts, UnmergedEveryScriptWithAGoalIsAnOptionOfItsOwn) {
+  // The fight of the test above: merged, two options stand for every script; unmerged, each
+  // script with a goal is its own option (hold first), with the actions its merged option had.
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+  f.add(s, Player::kMax, "Terran_Marine", 8, 5);
+  f.add(s, Player::kMin, "Zerg_Zergling", 10, 5);
+  f.fm->normalize_root(s);
+  ScriptParams unmerged;
+  unmerged.merge = ScriptParams::Merge::kNone;
+  const ScriptPortfolio merged_p(*f.fm), unmerged_p(*f.fm, unmerged);
+  Squad q;
+  merged_p.next_squad(s, Player::kMax, q);
+  ScriptOption merged[kScriptCount], each[kScriptCount];
+  Action merged_acts[kScriptCount * kMaxGroups], each_acts[kScriptCount * kMaxGroups];
+  const int nm = merged_p.options(s, q, merged, merged_acts);
+  const int ne = unmerged_p.options(s, q, each, each_acts);
+  ASSERT_EQ(nm, 2);
+  std::uint8_t covered = 0;
+  for (int o = 0; o < nm; ++o) covered |= merged[o].scripts;
+  ASSERT_EQ(ne, std::popcount(covered));  // the scripts with a goal here, one option each
+  EXPECT_GT(ne, nm);
+  EXPECT_EQ(each[0].script, Script::kHold);
+  for (int o = 0; o < ne; ++o) {
+    EXPECT_EQ(each[o].scripts, 1u << static_cast<int>(each[o].script)) << o;
+    int m = 0;
+    while (m < nm && !(merged[m].scripts & each[o].scripts)) ++m;
+    ASSERT_LT(m, nm) << o;
+    EXPECT_EQ(each[o].goal, merged[m].goal) << to_string(each[o].script);
+    EXPECT_EQ(each[o].fight, merged[m].fight) << to_string(each[o].script);
+    EXPECT_EQ(each_acts[o * q.n], merged_acts[m * q.n]) << to_string(each[o].script);
+    // option_for gives the same option as options() when unmerged.
+    ScriptOption one;
+    Action one_acts[kMaxGroups];
+    ASSERT_TRUE(unmerged_p.option_for(s, q, each[o].script, one, one_acts));
+    EXPECT_EQ(one, each[o]);
+  }
+  // Merged by goal: one option per distinct (goal, fight) of the unmerged ones.
+  ScriptParams by_goal;
+  by_goal.merge = ScriptParams::Merge::kGoals;
+  const ScriptPortfolio goal_p(*f.fm, by_goal);
+  ScriptOption goals[kScriptCount];
+  Action goal_acts[kScriptCount * kMaxGroups];
+  const int ng = goal_p.options(s, q, goals, goal_acts);
+  int distinct = 0;
+  for (int o = 0; o < ne; ++o) {
+    bool seen = false;
+    for (int e = 0; e < o && !seen; ++e) seen = each[e].goal == each[o].goal && each[e].fight == each[o].fight;
+    distinct += seen ? 0 : 1;
+  }
+  EXPECT_EQ(ng, distinct);
+  for (int a = 0; a < ng; ++a)
+    for (int b = a + 1; b < ng; ++b) EXPECT_FALSE(goals[a].goal == goals[b].goal && goals[a].fight == goals[b].fight);
 }
 
 // What a member does under an option, the long way: its legal actions, then the one that serves

@@ -621,7 +621,8 @@ INSTANTIATE_TEST_SUITE_P(PlannerVariants, EveryAlgorithm,
                                            "mctscd:long_moves=1", "mctscd:quiet=480,quiet_max=1440", "negamax:long_moves=1",
                                            "mctscd:line_stability=1,stability_margin=0.01", "mctscd:concentration=0.1",
                                            "negamax:concentration=0.1", "mctscd:default=gather", "negamax:default=gather",
-                                           "mctscd:root=naive,default=gather", "mctscd:kept_line=0,line_stability=0"),
+                                           "mctscd:root=naive,default=gather", "mctscd:kept_line=0,line_stability=0", "mctscd:merge=goals",
+                                           "mctscd:merge=none", "negamax:merge=none"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)

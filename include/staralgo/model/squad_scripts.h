@@ -62,6 +62,14 @@ struct ScriptParams {
   double raid_margin = 1.5;
   /// engage: attack when the strength ratio is at least this.
   double engage_margin = 1.0;
+  /// What options() merges. kActions: scripts whose members' actions coincide now share one
+  /// option. kGoals: only scripts with the same goal and fight share one. kNone: each script
+  /// with a goal is an option of its own. Merged by actions, two scripts that take the same
+  /// first step (advance and raid towards one neighbour) are one move, and the squad follows
+  /// the first of them afterwards; less merged, the search tells their continuations apart, at
+  /// the price of more children per node.
+  enum class Merge : std::uint8_t { kActions, kGoals, kNone };
+  Merge merge = Merge::kActions;
   void validate() const;
 };
 
