@@ -424,13 +424,15 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
   bool seen_fight[kScriptCount];
   int seen_option[kScriptCount];
   int n_seen = 0;
+  const bool merge_goals = params_.merge != ScriptParams::Merge::kNone;
+  const bool merge_actions = params_.merge == ScriptParams::Merge::kActions;
   for (int sc = 1; sc < kScriptCount; ++sc) {
     if (!(params_.enabled & (1u << sc))) continue;
     bool fight = true;
     const RegionId goal = goal_of(static_cast<Script>(sc), s, q, sit, fight);
     if (goal == kNoRegion) continue;
     int repeat = -1;
-    for (int k = 0; k < n_seen && repeat < 0 && params_.merge != ScriptParams::Merge::kNone; ++k)
+    for (int k = 0; k < n_seen && repeat < 0 && merge_goals; ++k)
       if (seen_goal[k] == goal && seen_fight[k] == fight) repeat = seen_option[k];
     if (repeat >= 0) {
       out[repeat].scripts |= static_cast<std::uint8_t>(1u << sc);
@@ -440,7 +442,7 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
     for (int m = 0; m < q.n; ++m) mine[m] = member_action(s, q.members[m], fight, goal, facts[m]);
     // The same actions as an earlier option: that option stands for this script too.
     int same = -1;
-    for (int o = 0; o < n && same < 0 && params_.merge == ScriptParams::Merge::kActions; ++o) {
+    for (int o = 0; o < n && same < 0 && merge_actions; ++o) {
       const Action* theirs = actions + o * q.n;
       bool eq = true;
       for (int m = 0; m < q.n && eq; ++m) eq = theirs[m] == mine[m];

@@ -135,22 +135,57 @@ TEST(SquadScripts, UnmergedEveryScriptWithAGoalIsAnOptionOfItsOwn) {
     ASSERT_TRUE(unmerged_p.option_for(s, q, each[o].script, one, one_acts));
     EXPECT_EQ(one, each[o]);
   }
-  // Merged by goal: one option per distinct (goal, fight) of the unmerged ones.
-  ScriptParams by_goal;
-  by_goal.merge = ScriptParams::Merge::kGoals;
-  const ScriptPortfolio goal_p(*f.fm, by_goal);
-  ScriptOption goals[kScriptCount];
-  Action goal_acts[kScriptCount * kMaxGroups];
-  const int ng = goal_p.options(s, q, goals, goal_acts);
-  int distinct = 0;
-  for (int o = 0; o < ne; ++o) {
-    bool seen = false;
-    for (int e = 0; e < o && !seen; ++e) seen = each[e].goal == each[o].goal && each[e].fight == each[o].fight;
-    distinct += seen ? 0 : 1;
-  }
-  EXPECT_EQ(ng, distinct);
+}
+
+TEST(SquadScripts, MergedByGoalScriptsWithOneFirstStepStayApart) {
+  // Twelve Marines at home in region 0 of the grid; 30 Zerglings in region 2 and 2 in region 3,
+  // both reached through region 1. Advance heads for the nearest enemy (2), raid and gather
+  // (the whole army stands together) for the one they beat (3): one first step, two goals.
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+  f.add(s, Player::kMax, "Terran_Marine", 12, 0);
+  f.add(s, Player::kMin, "Zerg_Zergling", 30, 2);
+  f.add(s, Player::kMin, "Zerg_Zergling", 2, 3);
+  f.fm->normalize_root(s);
+  auto options_of = [&](ScriptParams::Merge merge, ScriptOption* out, Action* acts) {
+    ScriptParams params;
+    params.merge = merge;
+    const ScriptPortfolio p(*f.fm, params);
+    Squad q;
+    p.next_squad(s, Player::kMax, q);
+    EXPECT_EQ(q.n, 1);
+    return p.options(s, q, out, acts);
+  };
+  auto option_of = [](const ScriptOption* opts, int n, Script sc) {
+    for (int o = 0; o < n; ++o)
+      if (opts[o].scripts & (1u << static_cast<int>(sc))) return o;
+    return -1;
+  };
+  ScriptOption by_actions[kScriptCount], by_goals[kScriptCount];
+  Action acts_a[kScriptCount * kMaxGroups], acts_g[kScriptCount * kMaxGroups];
+  const int na = options_of(ScriptParams::Merge::kActions, by_actions, acts_a);
+  const int ng = options_of(ScriptParams::Merge::kGoals, by_goals, acts_g);
+  const int adv_a = option_of(by_actions, na, Script::kAdvance), raid_a = option_of(by_actions, na, Script::kRaid);
+  const int adv_g = option_of(by_goals, ng, Script::kAdvance), raid_g = option_of(by_goals, ng, Script::kRaid);
+  ASSERT_GE(adv_a, 0);
+  ASSERT_GE(raid_a, 0);
+  ASSERT_GE(adv_g, 0);
+  ASSERT_GE(raid_g, 0);
+  // By actions: one move to region 1 stands for both (the goal is advance's, the first script).
+  EXPECT_EQ(adv_a, raid_a);
+  EXPECT_EQ(by_actions[adv_a].goal, 2);
+  EXPECT_EQ(acts_a[adv_a], (Action{Order::kMove, 1}));
+  // By goals: two options with the same first step, and raid shares its goal with gather.
+  EXPECT_NE(adv_g, raid_g);
+  EXPECT_EQ(by_goals[adv_g].goal, 2);
+  EXPECT_EQ(by_goals[raid_g].goal, 3);
+  EXPECT_EQ(acts_g[adv_g], (Action{Order::kMove, 1}));
+  EXPECT_EQ(acts_g[raid_g], (Action{Order::kMove, 1}));
+  EXPECT_EQ(option_of(by_goals, ng, Script::kGather), raid_g);
+  EXPECT_GT(ng, na);
   for (int a = 0; a < ng; ++a)
-    for (int b = a + 1; b < ng; ++b) EXPECT_FALSE(goals[a].goal == goals[b].goal && goals[a].fight == goals[b].fight);
+    for (int b = a + 1; b < ng; ++b) EXPECT_FALSE(by_goals[a].goal == by_goals[b].goal && by_goals[a].fight == by_goals[b].fight);
 }
 
 // What a member does under an option, the long way: its legal actions, then the one that serves
