@@ -126,7 +126,13 @@ struct Mctscd<G>::Impl {
   // the arena is full.
   std::uint32_t expand(int w, std::uint32_t parent, Worker& ws) noexcept {
     const std::uint64_t hash = game.move_hash(ws.move);
-    if (std::uint32_t c = find_child(parent, hash); c != kNullNode) return c;
+    Node& parent_node = node(parent);
+    // The list as scanned here is the one the publication below must find unchanged: another
+    // worker may publish the same move while this one builds its state, and a head read after
+    // that would let both children stand (duplicates split the move's visits between them).
+    std::uint32_t head = parent_node.first_child.load(std::memory_order_acquire);
+    for (std::uint32_t c = head; c != kNullNode; c = node(c).next_sibling)
+      if (data(c).move_hash == hash) return c;
     ws.scratch = ws.state;
     game.apply(ws.scratch, ws.moves, ws.move);
     const Move keep = ws.move;
@@ -137,8 +143,6 @@ struct Mctscd<G>::Impl {
       ws.capped = true;
       return kNullNode;
     }
-    Node& parent_node = node(parent);
-    std::uint32_t head = parent_node.first_child.load(std::memory_order_acquire);
     for (;;) {
       node(h).next_sibling = head;
       if (parent_node.first_child.compare_exchange_weak(head, h, std::memory_order_release, std::memory_order_acquire)) break;

@@ -1,6 +1,7 @@
 // MCTSCD on the toy durative game: convergence to the proven best move, determinism, budgets.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -140,6 +141,50 @@ TEST(MctscdToy, TreeParallelFindsTheBestMoveToo) {
   const auto r = mcts.search(pile(stones), SearchBudget::capped(30000), *ex);
   EXPECT_EQ(r.move.take, want);
   EXPECT_GE(r.stats.iterations, 29990u);  // every claimed iteration ran
+}
+
+// The two-pick game with a slow apply: two workers of one shared tree that draw the same new
+// move are then both building its child at once, the window in which a publication that does
+// not re-check the list it read would leave two children for one move.
+class SlowApplyTwoPickGame : public test::TwoPickGame {
+ public:
+  using test::TwoPickGame::TwoPickGame;
+  void apply(State& s, const Moves& m, const Move& mv) const noexcept {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    test::TwoPickGame::apply(s, m, mv);
+  }
+};
+}  // namespace
+template class Mctscd<SlowApplyTwoPickGame>;
+namespace {
+
+TEST(MctscdToy, TreeParallelExpansionsLeaveOneChildAMove) {
+  test::TwoPickRules r;
+  r.options[0] = 3;
+  r.options[1] = 3;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) r.value[a][b] = 0.1 * (a - b);
+  const SlowApplyTwoPickGame g(r);
+  MctscdParams p = toy_params();
+  p.pw_c = 100;
+  p.threads = 2;
+  p.parallel = ParallelMode::kTree;
+  auto ex = sched::make_executor(2);
+  for (int run = 0; run < 20; ++run) {
+    p.seed = 1 + static_cast<std::uint64_t>(run);
+    Mctscd<SlowApplyTwoPickGame> engine(g, p);
+    const auto res = engine.search(test::TwoPickState{}, SearchBudget::capped(24), *ex);
+    // line_from follows the first child with a move's hash, the merged root children sum every
+    // child with it: they agree on every move only when no move has two children.
+    for (int k = 0; k < res.n_children; ++k) {
+      auto line = res;
+      for (std::uint8_t pick = 1; pick <= 3; ++pick)
+        if (g.move_hash(test::TwoPickMove{pick}) == res.children[k].move_hash) {
+          ASSERT_TRUE(engine.line_from(test::TwoPickMove{pick}, line));
+          EXPECT_EQ(line.line_visits[0], res.children[k].visits) << "run " << run << ", pick " << int{pick};
+        }
+    }
+  }
 }
 
 TEST(MctscdToy, MemoryCapHolds) {
