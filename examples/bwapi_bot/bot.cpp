@@ -40,6 +40,12 @@ class StaralgoBot final : public BWAPI::AIModule {
     const sa::planner::Snapshot s = sa::bwapi::snapshot(BWAPI::Broodwar->getFrameCount(), {sa::bwapi::squad(1, army)}, buildings, enemies, {},
                                                         BWAPI::Broodwar->self(), BWAPI::Broodwar->enemy());
     try {
+      // Once, on the first frame with an army: build the model for these upgrades and warm the
+      // search (a few ms, untimed), so this and every later call search their whole budget.
+      if (!prepared_) {
+        planner_->prepare(s);
+        prepared_ = true;
+      }
       const sa::planner::Plan plan = planner_->plan(s, sa::SearchBudget::millis(5));
       for (const auto& o : plan.orders) {
         const BWAPI::Position to(static_cast<int>(o.target_position.x), static_cast<int>(o.target_position.y));
@@ -52,6 +58,7 @@ class StaralgoBot final : public BWAPI::AIModule {
 
  private:
   std::unique_ptr<sa::planner::Planner> planner_;
+  bool prepared_ = false;
 };
 
 extern "C" __declspec(dllexport) void gameInit(BWAPI::Game* game) { BWAPI::BroodwarPtr = game; }

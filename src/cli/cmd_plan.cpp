@@ -27,6 +27,7 @@ struct PlanOptions {
   long long seed = -1;
   int side = 0;
   bool json = false;
+  bool cold = false;
 };
 
 std::string squad_text(const planner::SquadObservation& q) {
@@ -52,6 +53,8 @@ int run_plan(const PlanOptions& o) {
   planner::Planner p(map.graph, cfg);
   if (map.locate) p.set_region_locator(map.locate);
   const planner::Snapshot snap = sc.snapshot(o.side);
+  // As a bot's onStart would: the timed call then searches for its whole budget.
+  if (!o.cold) p.prepare(snap);
   SearchBudget budget = o.budget_ms > 0 ? SearchBudget::millis(o.budget_ms) : SearchBudget{};
   budget.iterations = o.iterations;
   const planner::Plan plan = p.plan(snap, budget);
@@ -137,6 +140,8 @@ Command register_plan(CLI::App& app) {
   sub->add_option("--side", o->side, "Which scenario side plans (0 or 1)")->check(CLI::Range(0, 1));
   sub->add_option("--svg", o->svg, "Also draw the plan on the region map into this SVG file");
   sub->add_flag("--json", o->json, "Print JSON");
+  sub->add_flag("--cold", o->cold,
+                "Skip Planner::prepare (as a bot that never calls it): the timed call builds the model and warms the search itself");
   return {sub, [o] { return run_plan(*o); }};
 }
 

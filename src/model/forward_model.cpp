@@ -23,6 +23,25 @@ ForwardModel::ForwardModel(const UnitCatalog& catalog, const RegionGraph& graph,
     : catalog_(&catalog), graph_(&graph), params_(params), damage_(catalog, upgrades, params.damage), production_(std::move(production)) {
   params_.validate();
   if (graph.size() == 0) throw InvalidArgument("the region graph has no regions");
+  validate_production();
+  combat_ = CombatModel::create(params_.combat, params_.combat_params);
+  if (params_.memo_fights) memo_id_ = detail::FightMemo::new_model_id();
+}
+
+ForwardModel::ForwardModel(SameRules, const ForwardModel& rules, std::vector<Reinforcement> production)
+    : catalog_(rules.catalog_), graph_(rules.graph_), params_(rules.params_), damage_(rules.damage_), production_(std::move(production)),
+      memo_id_(rules.memo_id_) {
+  validate_production();
+  combat_ = CombatModel::create(params_.combat, params_.combat_params);
+}
+
+std::unique_ptr<ForwardModel> ForwardModel::with_production(std::vector<Reinforcement> production) const {
+  return std::unique_ptr<ForwardModel>(new ForwardModel(SameRules{}, *this, std::move(production)));
+}
+
+void ForwardModel::validate_production() const {
+  const UnitCatalog& catalog = *catalog_;
+  const RegionGraph& graph = *graph_;
   if (production_.size() > static_cast<std::size_t>(kMaxReinforcements))
     throw InvalidArgument(fmt::format("{} production entries: at most {}", production_.size(), kMaxReinforcements));
   for (std::size_t i = 0; i < production_.size(); ++i) {
@@ -35,8 +54,6 @@ ForwardModel::ForwardModel(const UnitCatalog& catalog, const RegionGraph& graph,
     if (r.start < 0 || r.start > kFrameNever / 4) throw InvalidArgument(fmt::format("production[{}]: start {} is out of range", i, r.start));
     if (r.player != Player::kMax && r.player != Player::kMin) throw InvalidArgument(fmt::format("production[{}]: no player", i));
   }
-  combat_ = CombatModel::create(params_.combat, params_.combat_params);
-  if (params_.memo_fights) memo_id_ = detail::FightMemo::new_model_id();
 }
 
 ForwardModel::~ForwardModel() = default;

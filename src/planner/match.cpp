@@ -360,6 +360,9 @@ GameRecord play_game(const Scenario& scenario, const model::RegionGraph& graph, 
   if (a_side != 0 && a_side != 1) throw InvalidArgument(fmt::format("play_game: a_side {} is not 0 or 1", a_side));
   Planner pa(graph, a), pb(graph, b);
   validate_scenario(scenario, pa);
+  // Each side gets ready on the position as it starts, as a bot's onStart would (untimed).
+  pa.prepare(scenario.snapshot(a_side));
+  pb.prepare(scenario.snapshot(1 - a_side));
   Game game(scenario, graph, config);
   return game.play(pa, pb, a_side);
 }

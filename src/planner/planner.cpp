@@ -122,15 +122,21 @@ struct Planner::Impl {
     algorithm = find_registered(spec.algorithm);
     if (graph.size() == 0) throw InvalidArgument("Planner: the region graph has no regions");
     executor = sched::make_executor(run.threads, run.backend);
-    // The forward model and strategy are built on the first snapshot, for its upgrades.
+    // The forward model and strategy for a game's start (no upgrades, no production), built
+    // here so that the first plan() call spends its budget searching; a first snapshot with
+    // upgrades or production rebuilds them (ensure_model).
+    ensure_model({}, {});
   }
   ~Impl() { stop_worker(); }
 
   void ensure_model(const std::array<model::Upgrades, 2>& up, const std::vector<model::Reinforcement>& prod) {
     if (model && up == upgrades && prod == model->production()) return;
+    // New production alone keeps the rules (damage table, fight memo); new upgrades rebuild them.
+    std::unique_ptr<model::ForwardModel> next =
+        model && up == upgrades ? model->with_production(prod) : std::make_unique<model::ForwardModel>(catalog, graph, up, run.model, prod);
     strategy.reset();
     game.reset();
-    model = std::make_unique<model::ForwardModel>(catalog, graph, up, run.model, prod);
+    model = std::move(next);
     upgrades = up;
     game = std::make_unique<model::RtsGame>(*model, eval);
     strategy = algorithm->make(StrategyContext{*game, eval, run, spec});
@@ -269,6 +275,21 @@ Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
   if (im.decision.has_move) im.remember_scripts(root, im.decision, p.orders);
   p.stats.elapsed_us = (now_ns() - t0) / 1000;
   return p;
+}
+
+void Planner::prepare(const Snapshot& snapshot) {
+  Impl& im = *impl_;
+  if (im.running) throw InvalidArgument("Planner::prepare: a background search is running (call collect() first)");
+  const RootState root = im.observe(snapshot);
+  if (!root.state.has_ready(Player::kMax) || im.model->terminal(root.state)) return;
+  // Enough iterations to touch the arenas' first blocks and the fights near the root; a search
+  // of a few milliseconds at most on the largest bundled scenarios.
+  constexpr std::uint64_t kWarmIterations = 64;
+  auto d = std::make_unique<Decision>();
+  im.strategy->decide(root.state, SearchBudget::capped(kWarmIterations), *im.executor, *d);
+  // Forget the warm-up search (its tree, its random draws); the fight memo's entries stay, as
+  // they change no result (Planner.TheFightMemoChangesNoPlan).
+  im.strategy = im.algorithm->make(StrategyContext{*im.game, im.eval, im.run, im.spec});
 }
 
 void Planner::begin(const Snapshot& snapshot) {

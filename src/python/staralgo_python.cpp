@@ -497,6 +497,11 @@ class PlannerObject {
     if (svg) d["svg"] = planner::render_plan_svg(planner_->graph(), s, p);
     return d;
   }
+  void prepare(const py::dict& snapshot) {
+    const planner::Snapshot s = to_snapshot(snapshot);
+    py::gil_scoped_release unlocked;
+    planner_->prepare(s);
+  }
   const planner::PlannerConfig& config() const { return planner_->config(); }
 
  private:
@@ -767,6 +772,10 @@ PYBIND11_MODULE(staralgo, m) {
       .def("plan", &PlannerObject::plan, py::arg("snapshot"), py::arg("budget_ms") = 5.0, py::arg("iterations") = 0, py::arg("svg") = false,
            "Plans for a snapshot dict (frame, squads, own_buildings, enemies, upgrades, production); returns the plan as a dict "
            "(with svg=True also 'svg': the plan drawn on the region map).")
+      .def("prepare", &PlannerObject::prepare, py::arg("snapshot"),
+           "Gets ready for a game observed as this snapshot dict (call once, untimed, before the first plan): builds the "
+           "model for its upgrades and production and warms the search, so the first timed plan searches its whole budget. "
+           "Changes no capped plan.")
       .def_property_readonly("algorithm", [](const PlannerObject& p) { return p.config().algorithm; })
       .def_property_readonly("threads", [](const PlannerObject& p) { return p.config().threads; });
   m.def("algorithms", [] {

@@ -76,5 +76,28 @@ TEST(Damage, SpeedAndRangeUpgrades) {
   EXPECT_EQ(t.range_px(Player::kMin, 66, 0), 128.0f);
 }
 
+TEST(Damage, EqualUpgradesGiveBothPlayersTheSameTable) {
+  // The table is computed once for both players when their upgrades are equal: the second
+  // player's rows must be there, and be what its upgrades give.
+  Upgrades up;
+  up.set(Upgrade::kTerranInfantryWeapons, 1);
+  up.set(Upgrade::kTerranInfantryArmor, 1);
+  up.set(Upgrade::kMetabolicBoost, 1);
+  up.set(Upgrade::kSingularityCharge, 1);
+  const DamageTable t(cat(), {up, up});
+  EXPECT_NEAR(t.dpf(Player::kMin, 0, 37), 35.0 / 75.0, 1e-5);  // +1 Marines: 5 hits, as in UpgradesApplyPerPlayer
+  EXPECT_EQ(t.range_px(Player::kMin, 66, 0), 192.0f);
+  int pairs = 0;
+  for (UnitTypeId a : cat().ids())
+    for (UnitTypeId b : cat().ids()) {
+      ASSERT_EQ(t.dpf(Player::kMin, a, b), t.dpf(Player::kMax, a, b)) << int{a} << " on " << int{b};
+      ASSERT_EQ(t.range_px(Player::kMin, a, b), t.range_px(Player::kMax, a, b)) << int{a} << " on " << int{b};
+      pairs += t.dpf(Player::kMin, a, b) > 0;
+    }
+  EXPECT_GT(pairs, 1000);
+  for (UnitTypeId a : cat().ids()) EXPECT_EQ(t.speed(Player::kMin, a), t.speed(Player::kMax, a));
+  EXPECT_GT(t.speed(Player::kMin, 37), DamageTable(cat(), {}).speed(Player::kMin, 37) * 1.4f);
+}
+
 }  // namespace
 }  // namespace staralgo::model

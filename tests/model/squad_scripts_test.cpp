@@ -818,6 +818,49 @@ TEST(Production, ReinforcementsArriveOnScheduleWhileABuildingStands) {
   EXPECT_EQ(fm.to_move(s), Player::kMin);  // the new units decide
 }
 
+// with_production: the same rules under another schedule play exactly as a model built afresh
+// with that schedule, and a bad schedule is refused as the constructor refuses it.
+TEST(Production, AModelWithNewProductionPlaysAsOneBuiltAfresh) {
+  ModelFixture base;
+  const UnitTypeId ling = id("Zerg_Zergling"), marine = id("Terran_Marine");
+  std::array<Upgrades, 2> up{};
+  up[0].set(Upgrade::kMetabolicBoost, 1);
+  const ForwardModel first(UnitCatalog::standard(), base.graph, up, {}, {Reinforcement{Player::kMax, marine, 2, 0, 0, 240}});
+  const std::vector<Reinforcement> later = {Reinforcement{Player::kMin, ling, 4, 15, 1000, 480}};
+  const std::unique_ptr<ForwardModel> moved = first.with_production(later);
+  const ForwardModel fresh(UnitCatalog::standard(), base.graph, up, {}, later);
+  EXPECT_EQ(moved->production(), later);
+  EXPECT_EQ(first.production().size(), 1u);  // the original keeps its own
+  EXPECT_EQ(moved->damage().upgrades(), fresh.damage().upgrades());
+  EXPECT_FLOAT_EQ(moved->damage().speed(Player::kMax, ling), fresh.damage().speed(Player::kMax, ling));
+  auto start = [&](const ForwardModel& fm) {
+    GameState s;
+    s.set_frame(1100);
+    s.add(fm.make_group(Player::kMin, id("Zerg_Hatchery"), 1, 15, 1100));
+    s.add(fm.make_group(Player::kMin, ling, 6, 14, 1100));
+    s.add(fm.make_group(Player::kMax, marine, 5, 14, 1100));
+    fm.normalize_root(s);
+    return s;
+  };
+  GameState a = start(*moved), b = start(fresh);
+  for (int step = 0; step < 40 && !fresh.terminal(b); ++step) {
+    moved->advance(a, 6000);
+    fresh.advance(b, 6000);
+    ASSERT_EQ(a.size(), b.size()) << "step " << step;
+    EXPECT_EQ(a.frame(), b.frame()) << "step " << step;
+    for (int g = 0; g < a.size(); ++g) {
+      EXPECT_EQ(a.group(g).count, b.group(g).count) << "step " << step;
+      EXPECT_EQ(a.group(g).hp, b.group(g).hp) << "step " << step;
+    }
+    for (Group& g : a.groups())
+      if (!g.is_building() && g.end <= a.frame()) g.order = Order::kIdle, g.end = a.frame() + 200;
+    for (Group& g : b.groups())
+      if (!g.is_building() && g.end <= b.frame()) g.order = Order::kIdle, g.end = b.frame() + 200;
+  }
+  EXPECT_THROW((void)first.with_production({Reinforcement{Player::kMin, id("Zerg_Hatchery"), 1, 0, 0, 480}}), InvalidArgument);
+  EXPECT_THROW((void)first.with_production({Reinforcement{Player::kMin, ling, 1, 999, 0, 480}}), InvalidArgument);
+}
+
 TEST(Production, BadEntriesAreNamedErrors) {
   ModelFixture base;
   EXPECT_THROW(ForwardModel(UnitCatalog::standard(), base.graph, {}, {}, {Reinforcement{Player::kMin, id("Zerg_Hatchery"), 1, 0, 0, 480}}),

@@ -132,6 +132,44 @@ TEST(Planner, TheFightMemoChangesNoPlan) {
   }
 }
 
+TEST(Planner, PrepareChangesNoPlan) {
+  // prepare() builds the model and warms the search, then forgets that search: capped plans
+  // after it are the plans of a planner that never prepared, call after call.
+  for (const char* algo : {"mctscd", "mctscd:actions=orders", "negamax", "attack-nearest"}) {
+    PlannerConfig cfg;
+    cfg.algorithm = algo;
+    cfg.seed = 7;
+    Planner plain(test::grid_graph(), cfg), prepared(test::grid_graph(), cfg);
+    Snapshot s = skirmish();
+    s.own_upgrades.set(model::Upgrade::kTerranInfantryWeapons, 1);  // a model other than the game start's
+    prepared.prepare(s);
+    for (int call = 0; call < 2; ++call) {
+      s.frame = 1000 + 48 * call;
+      const Plan pa = plain.plan(s, SearchBudget::capped(300));
+      const Plan pb = prepared.plan(s, SearchBudget::capped(300));
+      ASSERT_EQ(pa.orders.size(), pb.orders.size()) << algo;
+      for (std::size_t i = 0; i < pa.orders.size(); ++i) {
+        EXPECT_EQ(pa.orders[i].order, pb.orders[i].order) << algo;
+        EXPECT_EQ(pa.orders[i].target_region, pb.orders[i].target_region) << algo;
+        EXPECT_EQ(pa.orders[i].script, pb.orders[i].script) << algo;
+      }
+      EXPECT_EQ(pa.stats.iterations, pb.stats.iterations) << algo;
+      EXPECT_EQ(pa.stats.nodes, pb.stats.nodes) << algo;
+      EXPECT_EQ(pa.stats.reused_nodes, pb.stats.reused_nodes) << algo;
+      EXPECT_DOUBLE_EQ(pa.value, pb.value) << algo;
+    }
+  }
+  // Bad input is refused as plan() refuses it; a running background search refuses the call.
+  Planner p(test::grid_graph());
+  Snapshot bad = skirmish();
+  bad.squads[0].units[0].type = "Terran_Marin";
+  EXPECT_THROW(p.prepare(bad), InvalidArgument);
+  p.begin(skirmish());
+  EXPECT_THROW(p.prepare(skirmish()), InvalidArgument);
+  (void)p.collect();
+  p.prepare(skirmish());
+}
+
 TEST(Planner, DeadlineIsHonouredLoosely) {
   for (const char* algo : {"mctscd", "negamax"}) {
     PlannerConfig cfg;

@@ -65,9 +65,12 @@ def test_plan_returns_one_order_per_squad(mid):
     for o in plan["orders"]:
         assert o["order"] in ("move", "attack", "hold", "retreat")
         assert o["target_region"] is None or 0 <= o["target_region"] < len(mid.graph)
-    # A capped search with a seed is reproducible.
+    # A capped search with a seed is reproducible, and prepare() changes no capped plan.
     again = sa.Planner(mid.graph, "mctscd", seed=3).plan(snap, budget_ms=0, iterations=200)
     assert again["orders"] == plan["orders"]
+    prepared = sa.Planner(mid.graph, "mctscd", seed=3)
+    prepared.prepare(snap)
+    assert prepared.plan(snap, budget_ms=0, iterations=200)["orders"] == plan["orders"]
 
 
 def test_snapshot_written_by_hand(mid):

@@ -93,6 +93,11 @@ class ForwardModel {
                const std::array<Upgrades, 2>& upgrades = {}, ModelParams params = {},
                std::vector<Reinforcement> production = {});
   ~ForwardModel();
+  /// The same rules with another production schedule. The damage table and the fight memo's
+  /// entries carry over, since neither depends on production: a bot whose production changes
+  /// (a unit done, a queue started) gets its new model in microseconds instead of rebuilding
+  /// the table. Throws InvalidArgument on a bad schedule, as the constructor.
+  std::unique_ptr<ForwardModel> with_production(std::vector<Reinforcement> production) const;
   ForwardModel(const ForwardModel&) = delete;
   ForwardModel& operator=(const ForwardModel&) = delete;
 
@@ -147,6 +152,9 @@ class ForwardModel {
   CombatResult resolve_combat(GameState& s, RegionId r, float frames) const noexcept;
 
  private:
+  struct SameRules {};
+  ForwardModel(SameRules, const ForwardModel& rules, std::vector<Reinforcement> production);
+  void validate_production() const;
   bool exposed(const Group& g, Frame now) const noexcept;
   void note_enemy(const Group& g, const Group& e, Frame now, Contact& c) const noexcept;
   bool can_hurt(Player attacker_owner, UnitTypeId attacker, UnitTypeId target) const noexcept {

@@ -93,7 +93,7 @@ struct GameRecord {
   int decisions = 0;                ///< planner calls per side
   std::uint64_t a_iterations = 0, b_iterations = 0;
   std::int64_t a_max_us = 0, b_max_us = 0;      ///< slowest planner call of each side after the first
-  std::int64_t a_first_us = 0, b_first_us = 0;  ///< the first call (builds the model and arenas)
+  std::int64_t a_first_us = 0, b_first_us = 0;  ///< the first call (after Planner::prepare at the game's start)
   /// Latency of every planner call after the first, per player (A [0], B [1]), in bins.
   std::array<std::array<int, kLatencyBins>, 2> latency{};
   std::array<LatencySummary, 2> latency_summary{};  ///< the same calls' percentiles, A [0], B [1]

@@ -25,18 +25,29 @@ float upgraded_speed(const UnitType& t, const Upgrades& up) {
 DamageTable::DamageTable(const UnitCatalog& catalog, const std::array<Upgrades, 2>& upgrades, DamageOptions options)
     : catalog_(&catalog), upgrades_(upgrades), options_(options) {
   dense_.fill(-1);
+  std::vector<UnitTypeId> plannable;  // in id order, as dense_ numbers them
   for (UnitTypeId id : catalog.ids())
-    if (catalog.type(id).is_plannable) dense_[id] = n_++;
+    if (catalog.type(id).is_plannable) {
+      dense_[id] = n_++;
+      plannable.push_back(id);
+    }
   for (int p = 0; p < 2; ++p) {
+    // Both players' rows depend only on (their upgrades, the other's): with equal upgrades, as
+    // at every game's start, the second player's table is the first's. The model is rebuilt
+    // whenever upgrades change, so this halves what a plan call waits for then.
+    if (p == 1 && upgrades_[0] == upgrades_[1]) {
+      dpf_[1] = dpf_[0];
+      range_[1] = range_[0];
+      speed_[1] = speed_[0];
+      break;
+    }
     dpf_[p].assign(static_cast<std::size_t>(n_) * n_, 0.0f);
     range_[p].assign(static_cast<std::size_t>(n_) * n_, 0.0f);
     const Upgrades& mine = upgrades_[p];
     const Upgrades& theirs = upgrades_[1 - p];
-    for (UnitTypeId aid : catalog.ids()) {
-      if (dense_[aid] < 0) continue;
+    for (UnitTypeId aid : plannable) {
       speed_[p][aid] = upgraded_speed(catalog.type(aid), mine);
-      for (UnitTypeId tid : catalog.ids()) {
-        if (dense_[tid] < 0) continue;
+      for (UnitTypeId tid : plannable) {
         const UnitType& target = catalog.type(tid);
         const Weapon* w = weapon(aid, tid);
         if (!w) continue;
