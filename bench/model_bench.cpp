@@ -1,5 +1,5 @@
 // Google Benchmark micro-benchmarks of the model and map analysis: state copy, one decision step,
-// one combat per model, a 512 x 512 map analysis, and the raw playout rate.
+// one combat per model, a 512 x 512 map analysis, the raw playout rate, and a model rebuild.
 #include <benchmark/benchmark.h>
 
 #include "bench_common.h"
@@ -86,6 +86,28 @@ void BM_RawPlayout(benchmark::State& st) {
   st.SetLabel(p.name);
 }
 BENCHMARK(BM_RawPlayout)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// What a plan() call waits for when the rules change: a forward model built afresh (its damage
+// table; arg 0: equal upgrades, as at a game's start; 1: one side upgraded), against the same
+// rules under a new production schedule (ForwardModel::with_production, arg 2).
+void BM_ModelRebuild(benchmark::State& st) {
+  Problem& p = mid_problem();
+  std::array<model::Upgrades, 2> up{};
+  if (st.range(0) == 1) up[0].set(model::Upgrade::kTerranInfantryWeapons, 1);
+  const std::vector<model::Reinforcement> prod = {model::Reinforcement{Player::kMax, 0, 1, 0, 0, 240}};
+  const model::ForwardModel rules(model::UnitCatalog::standard(), p.graph, up);
+  for (auto _ : st) {
+    if (st.range(0) == 2) {
+      auto m = rules.with_production(prod);
+      benchmark::DoNotOptimize(m);
+    } else {
+      model::ForwardModel m(model::UnitCatalog::standard(), p.graph, up, {}, prod);
+      benchmark::DoNotOptimize(m);
+    }
+  }
+  st.SetLabel(st.range(0) == 0 ? "equal upgrades" : st.range(0) == 1 ? "one side upgraded" : "with_production");
+}
+BENCHMARK(BM_ModelRebuild)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace staralgo::bench
