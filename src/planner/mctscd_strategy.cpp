@@ -128,6 +128,8 @@ const ParamSchema<Settings>& schema() {
     t.flag("crn", "common random numbers: the k-th playouts below siblings draw the same numbers",
            [](Settings& x) -> auto& { return x.engine.common_random; });
     t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
+    t.number("reuse_age", 0, 86400, "tree reuse: frames after a tree was built that it may still be reused (0: no bound)",
+             [](Settings& x) -> auto& { return x.engine.reuse_max_age; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     t.number("line_visits", 1, 1000000, "scripts: visits a later squad's node needs for the squad to take the line's move (else it keeps its script)",
              [](Settings& x) -> auto& { return x.line_visits; });

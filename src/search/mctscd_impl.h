@@ -65,6 +65,7 @@ struct Mctscd<G>::Impl {
   // Root mode: roots[w] is worker w's tree; tree mode: roots[0] is the shared tree.
   std::uint32_t roots[kMaxWorkers];
   int tree_workers = 0;  // workers of the trees in `roots` (0: no tree)
+  Frame trees_born = 0;  // the root frame the trees in `roots` were first built at
   ParallelMode trees_mode = ParallelMode::kRoot;  // parallel mode the trees were built in
 
   // Per-search shared state.
@@ -467,8 +468,10 @@ struct Mctscd<G>::Impl {
     const std::size_t cap_per_worker = std::max<std::size_t>(params.memory_cap_bytes / n, NodePool::kBlockBytes);
     std::size_t used = 0;
     for (auto& p : pools) used += p->bytes_used();  // spare blocks kept by resets do not count
-    const bool can_reuse =
-        params.reuse_tree && tree_workers == n && trees_mode == params.parallel && used < params.memory_cap_bytes / 2;
+    const Frame now = game.frame(root);
+    const bool fresh_enough = params.reuse_max_age <= 0 || (now >= trees_born && now - trees_born <= params.reuse_max_age);
+    const bool can_reuse = params.reuse_tree && tree_workers == n && trees_mode == params.parallel &&
+                           used < params.memory_cap_bytes / 2 && fresh_enough;
     const std::uint64_t key = game.state_key(root);
     std::uint32_t new_roots[kMaxWorkers];
     bool reuse = can_reuse;
@@ -512,6 +515,7 @@ struct Mctscd<G>::Impl {
       reset_trees();
       reused = 0;
       for (int t = 0; t < trees; ++t) roots[t] = make_node(t, root, nullptr, root_player, 0);
+      trees_born = now;
     }
     tree_workers = n;
     trees_mode = params.parallel;

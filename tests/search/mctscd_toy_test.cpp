@@ -201,6 +201,38 @@ TEST(MctscdToy, MemoryCapHolds) {
   EXPECT_EQ(r.stats.iterations, 60000u);  // statistics keep being refined
 }
 
+TEST(MctscdToy, TreeReuseStopsWhenTheTreeIsOlderThanTheBound) {
+  // The same position later (the key ignores the frame): the tree matches, unless it was built
+  // more than reuse_max_age frames before the new root; then a fresh tree starts the clock again.
+  const ToyGame g;
+  InlineExecutor ex;
+  auto later = [](Frame f) {
+    ToyState s = pile(10);
+    s.frame = f;
+    s.ready[0] = s.ready[1] = f;
+    return s;
+  };
+  auto reused_at = [&](Frame bound, std::initializer_list<Frame> frames) {
+    MctscdParams p = toy_params();
+    p.reuse_max_age = bound;
+    Mctscd<ToyGame> mcts(g, p);
+    std::vector<std::uint64_t> out;
+    for (Frame f : frames) out.push_back(mcts.search(later(f), SearchBudget::capped(300), ex).stats.reused_nodes);
+    return out;
+  };
+  const std::vector<std::uint64_t> unbounded = reused_at(0, {0, 100, 200});
+  EXPECT_EQ(unbounded[0], 0u);
+  EXPECT_GT(unbounded[1], 0u);
+  EXPECT_GT(unbounded[2], 0u);  // still the first tree, 200 frames on
+  const std::vector<std::uint64_t> bounded = reused_at(150, {0, 100, 200, 300});
+  EXPECT_GT(bounded[1], 0u);   // 100 frames old: kept
+  EXPECT_EQ(bounded[2], 0u);   // 200: rebuilt, born at 200
+  EXPECT_GT(bounded[3], 0u);   // 100 frames after the rebuild: kept
+  MctscdParams bad;
+  bad.reuse_max_age = -1;
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+}
+
 TEST(MctscdToy, TreeReuseKeepsTheMatchingSubtree) {
   const ToyGame g;
   MctscdParams p = toy_params();

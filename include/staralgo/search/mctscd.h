@@ -71,6 +71,13 @@ struct MctscdParams {
   std::uint64_t seed = 1;
   std::size_t memory_cap_bytes = std::size_t{256} << 20;  ///< all arenas together
   bool reuse_tree = true;            ///< keep the subtree matching the next observed root
+  /// Tree reuse keeps nodes whose states were searched from an earlier root (their frames stay
+  /// as they were). A tree first built at frame f is reused only while the new root's frame is
+  /// at most f + this (0: no bound). Without a bound, a position that does not change (armies
+  /// holding) keeps matching the same tree call after call, its children fall ever further
+  /// behind, and their playouts run ever longer to the new root's horizon: 11 -> 40 µs an
+  /// iteration over 40 calls on fightingspirit-mid.
+  Frame reuse_max_age = 0;
   /// Minimax backups (0: off): a node also keeps the minimax of its children's backed-up values
   /// (max where kMax decides, min where kMin does; its mean while no child has minimax_visits),
   /// and the tree policy, the final choice and the root means read
