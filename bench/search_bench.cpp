@@ -148,33 +148,21 @@ void per_call_section(Problem& p) {
 }
 
 // What a bot sees on its first call: iterations of the first 5 ms Planner::plan call of a fresh
-// planner, without and with Planner::prepare before it, beside the steady state of the same
-// planner (calls 10..39). The snapshot carries an upgrade, so the cold call also builds its model.
+// planner, without and with Planner::prepare before it, alternated round by round. The
+// snapshot carries an upgrade, so the cold call also builds its model.
 void first_call_section(Problem& p) {
-  std::vector<double> cold, prepared, steady;
+  std::vector<double> cold, prepared;
   planner::Snapshot snap = p.snapshot;
   snap.own_upgrades.set(model::Upgrade::kTerranInfantryWeapons, 1);
-  for (int round = 0; round < std::max(5, g_rounds); ++round) {
+  for (int round = 0; round < std::max(5, g_rounds); ++round)
     for (int prep = 0; prep < 2; ++prep) {
       planner::Planner pl(p.graph);
       if (prep) pl.prepare(snap);
       (prep ? prepared : cold).push_back(static_cast<double>(pl.plan(snap, SearchBudget::millis(5)).stats.iterations));
-      if (!prep) continue;
-      std::uint64_t it = 0;
-      planner::Snapshot later = snap;
-      for (int i = 1; i < 40; ++i) {
-        later.frame = snap.frame + 24 * i;
-        const auto plan = pl.plan(later, SearchBudget::millis(5));
-        if (i >= 10) it += plan.stats.iterations;
-      }
-      steady.push_back(static_cast<double>(it) / 30.0);
     }
-  }
-  const double s = median(steady);
-  fmt::print("| first 5 ms Planner::plan call of a fresh planner, iterations: cold / after prepare() / steady state ({}) | {:.0f} / {:.0f} / {:.0f} |\n",
-             p.name, median(cold), median(prepared), s);
-  fmt::print("| first call ÷ steady state: cold / after prepare() | {:.3f} / {:.3f} |\n", s > 0 ? median(cold) / s : 0.0,
-             s > 0 ? median(prepared) / s : 0.0);
+  const double c = median(cold), w = median(prepared);
+  fmt::print("| first 5 ms Planner::plan call of a fresh planner, iterations: cold / after prepare() ({}) | {:.0f} / {:.0f} ({:.3f}×) |\n",
+             p.name, c, w, c > 0 ? w / c : 0.0);
 }
 
 struct Dist {

@@ -74,12 +74,13 @@ class Planner {
   /// one.
   Plan plan(const Snapshot& snapshot, const SearchBudget& budget);
 
-  /// Gets ready for a game observed as `snapshot` (call it once from the bot's onStart, where
-  /// time is not counted): builds the forward model for its upgrades and production (the unit
-  /// damage table takes a few milliseconds) and warms the search — its arenas, the fight memo
-  /// — with a short untimed search that it then forgets. The next plan() spends its budget
-  /// searching instead. Leaves no tree and no remembered scripts: a capped plan() after it
-  /// gives the same plan as without it. Throws like plan(). Not while async runs.
+  /// Gets ready for a game observed as `snapshot` (call it once before the first timed call:
+  /// onStart, or the first frame with an army): builds the forward model for its upgrades and
+  /// production and warms the search — its arenas, the fight memo — with a 64-iteration search
+  /// that it then forgets (1–5 ms on the bundled scenarios, docs/benchmarks.md). The next
+  /// plan() spends its budget searching instead. Leaves no tree and no remembered scripts: a
+  /// capped plan() after it gives the same plan as without it. Throws like plan(). Not while
+  /// async runs.
   void prepare(const Snapshot& snapshot);
 
   /// Starts searching `snapshot` in the background; returns at once. Thread: the bot's.

@@ -76,7 +76,7 @@ struct MctscdParams {
   /// at most f + this (0: no bound). Without a bound, a position that does not change (armies
   /// holding) keeps matching the same tree call after call, its children fall ever further
   /// behind, and their playouts run ever longer to the new root's horizon: 11 -> 40 µs an
-  /// iteration over 40 calls on fightingspirit-mid.
+  /// iteration over 40 calls on fightingspirit-mid (bench/call_loop.py).
   Frame reuse_max_age = 0;
   /// Minimax backups (0: off): a node also keeps the minimax of its children's backed-up values
   /// (max where kMax decides, min where kMin does; its mean while no child has minimax_visits),
