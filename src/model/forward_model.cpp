@@ -444,6 +444,19 @@ void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> ac
   if (simultaneous) s.set_first_mover(opponent(s.first_mover()));
 }
 
+namespace {
+#if defined(_MSC_VER)
+#define STARALGO_NOINLINE __declspec(noinline)
+#else
+#define STARALGO_NOINLINE __attribute__((noinline))
+#endif
+// The per-thread region -> mark map of ForwardModel::advance (see there).
+STARALGO_NOINLINE std::uint8_t* region_marks() noexcept {
+  static thread_local std::uint8_t marks[kMaxRegions];
+  return marks;
+}
+}  // namespace
+
 void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
   RegionId regions[kMaxGroups];
   CombatInput in;  // built once per call (not zeroed), refilled per fight
@@ -453,7 +466,11 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
   // zero-initialised and all zero between steps (each step resets the entries it used), so no
   // call clears its 1 KiB (that was 1 % of a search's instructions). A contested region's entry
   // holds kContested + its slot while the step lists its groups.
-  static thread_local std::uint8_t mark_of_region[kMaxRegions];
+  // Its address is asked once per call, from a function the compiler cannot see into: in a
+  // shared library (the Python module) each access to a thread_local is a call to
+  // __tls_get_addr, and GCC re-derives the address at every use rather than keep it (four
+  // calls a step; 3.2 % of a Python search's time, docs/benchmarks.md).
+  std::uint8_t* const mark_of_region = region_marks();
   constexpr std::uint8_t kContested = 4;
   static_assert(kContested + kMaxGroups <= 256, "a region's mark is one byte");
   for (int guard = 0; guard < 100000; ++guard) {
