@@ -12,6 +12,8 @@ namespace staralgo::model {
 void EvaluationParams::validate() const {
   if (!(concentration >= 0 && concentration <= 1))
     throw InvalidArgument(fmt::format("EvaluationParams.concentration = {}: must be in [0, 1]", concentration));
+  if (!(threat >= 0 && threat <= 1)) throw InvalidArgument(fmt::format("EvaluationParams.threat = {}: must be in [0, 1]", threat));
+  if (threat_frames < 0) throw InvalidArgument(fmt::format("EvaluationParams.threat_frames = {}: must be >= 0", threat_frames));
 }
 
 DestroyScoreEvaluation::DestroyScoreEvaluation(const EvaluationParams& params) : params_(params) { params_.validate(); }
@@ -51,14 +53,105 @@ double DestroyScoreEvaluation::concentration(const ForwardModel& m, const GameSt
   return *std::max_element(there, there + n) / total;
 }
 
+namespace {
+
+// Lanchester's square law over two lists of groups (as ScriptPortfolio::strength_ratio): a
+// side's strength is its summed damage rate, each unit's rate its mean over the other side's
+// units, times its summed hit points.
+double strength(const ForwardModel& m, const GameState& s, const std::uint8_t* x, int nx, const std::uint8_t* y, int ny) noexcept {
+  double targets = 0;
+  for (int j = 0; j < ny; ++j) targets += s.group(y[j]).count;
+  if (targets <= 0) return 0;
+  double attack = 0, hp = 0;
+  for (int i = 0; i < nx; ++i) {
+    const Group& a = s.group(x[i]);
+    double rate = 0;
+    for (int j = 0; j < ny; ++j) {
+      const Group& b = s.group(y[j]);
+      rate += static_cast<double>(m.damage().dpf(a.player, a.type, b.type)) * b.count;
+    }
+    attack += a.count * rate / targets;
+    hp += a.count * (static_cast<double>(a.hp) / kHpOne);
+  }
+  return attack * hp;
+}
+
+}  // namespace
+
+void DestroyScoreEvaluation::threatened(const ForwardModel& m, const GameState& s, double (&loss)[2]) const noexcept {
+  loss[0] = loss[1] = 0;
+  const Frame now = s.frame();
+  const Frame horizon = params_.threat_frames;
+  // When each mobile group can stand in a region: where it is (or is going), the rest of its
+  // move, then the walk at its own speed.
+  auto arrives = [&](const Group& g, RegionId r) {
+    const bool moving = g.order == Order::kMove || g.order == Order::kRetreat;
+    const RegionId from = moving ? g.target : g.region;
+    const double rest = moving ? std::max<Frame>(0, g.end - now) : 0;
+    if (from == r) return rest <= horizon;
+    const float speed = m.damage().speed(g.player, g.type);
+    if (speed <= 0) return false;
+    const float d = g.is_flyer() ? m.graph().air_distance(from, r) : m.graph().ground_distance(from, r);
+    return std::isfinite(d) && rest + static_cast<double>(d / speed) <= horizon;
+  };
+  bool done[kMaxGroups] = {};
+  for (int i = 0; i < s.size(); ++i) {
+    const Group& b = s.group(i);
+    if (done[i] || !b.is_building() || b.count == 0) continue;
+    const Player q = b.player;
+    const RegionId r = b.region;
+    std::uint8_t att[kMaxGroups], def[kMaxGroups], base[kMaxGroups];
+    int na = 0, nd = 0, nb = 0;
+    double worth_there = 0;
+    for (int j = 0; j < s.size(); ++j) {
+      const Group& g = s.group(j);
+      if (g.count == 0) continue;
+      if (g.is_building()) {
+        if (g.player == q && g.region == r) {
+          done[j] = true;
+          worth_there += worth(m, g);
+          base[nb++] = static_cast<std::uint8_t>(j);
+        }
+      } else if (arrives(g, r)) {
+        if (g.player == q) def[nd++] = static_cast<std::uint8_t>(j);
+        else att[na++] = static_cast<std::uint8_t>(j);
+      }
+    }
+    if (na == 0) continue;
+    // The base's own buildings defend it only when they fire at the attackers (static defence);
+    // the others are what is at stake, not strength (a Hatchery's hit points do not fight).
+    for (int k = 0; k < nb; ++k) {
+      const Group& g = s.group(base[k]);
+      bool fires = false;
+      for (int j = 0; j < na && !fires; ++j) fires = m.damage().dpf(g.player, g.type, s.group(att[j]).type) > 0;
+      if (fires) def[nd++] = base[k];
+    }
+    if (nd == 0) {  // nothing defends it: lost to any attacker that can hurt it
+      bool hurts = false;
+      for (int j = 0; j < na && !hurts; ++j)
+        for (int k = 0; k < nb && !hurts; ++k) hurts = m.damage().dpf(s.group(att[j]).player, s.group(att[j]).type, s.group(base[k]).type) > 0;
+      if (hurts) loss[index_of(q)] += worth_there;
+      continue;
+    }
+    const double a = strength(m, s, att, na, def, nd), d = strength(m, s, def, nd, att, na);
+    if (a > d) loss[index_of(q)] += worth_there * (1.0 - d / a);
+  }
+}
+
 double DestroyScoreEvaluation::value(const ForwardModel& m, const GameState& s) const noexcept {
   const double f = side_score(m, s, Player::kMax), e = side_score(m, s, Player::kMin);
   const double sum = f + e;
   const double material = sum > 0 ? (f - e) / sum : 0.0;
+  double v = material;
+  if (params_.threat > 0 && sum > 0) {
+    double loss[2];
+    threatened(m, s, loss);
+    v = std::clamp(material + params_.threat * (loss[index_of(Player::kMin)] - loss[index_of(Player::kMax)]) / sum, -1.0, 1.0);
+  }
   const double w = params_.concentration;
-  if (w <= 0) return material;
+  if (w <= 0) return v;
   const double position = concentration(m, s, Player::kMax) - concentration(m, s, Player::kMin);
-  return (1 - w) * material + w * position;
+  return (1 - w) * v + w * position;
 }
 
 }  // namespace staralgo::model

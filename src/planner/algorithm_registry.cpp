@@ -56,6 +56,10 @@ const ParamSchema<PlannerConfig>& planner_schema() {
            [](PlannerConfig& c) -> auto& { return c.model.memo_fights; });
     t.number("concentration", 0, 1, "weight of the army-concentration term in the evaluation (0: material only)",
              [](PlannerConfig& c) -> auto& { return c.evaluation.concentration; });
+    t.number("threat", 0, 1, "weight of the threat term: buildings a stronger enemy army can reach count as partly lost (0: off)",
+             [](PlannerConfig& c) -> auto& { return c.evaluation.threat; });
+    t.number("threat_frames", 0, 86400, "how far ahead (travel frames) the threat term looks",
+             [](PlannerConfig& c) -> auto& { return c.evaluation.threat_frames; });
     return t;
   }();
   return s;

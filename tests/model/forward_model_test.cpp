@@ -243,6 +243,61 @@ TEST(Evaluation, ConcentrationValuesAnArmyStandingTogether) {
   EXPECT_THROW(DestroyScoreEvaluation{bad}, InvalidArgument);
 }
 
+// The threat term: a base that a stronger enemy army can walk to within threat_frames counts as
+// lost by 1 - D/A of its worth (all of it when nothing defends it), nothing when the walk is a
+// frame too long or its defence is stronger; the value moves by t times that over the total.
+TEST(Evaluation, ThreatCountsBasesAStrongerArmyCanReachInTime) {
+  ModelFixture f;
+  GameState s;
+  s.set_frame(8000);
+  f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+  f.add(s, Player::kMax, "Terran_Marine", 12, 10);
+  f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+  const Frame walk = f.fm->travel_frames(s.group(1), 15);
+  ASSERT_GT(walk, 0);
+  ASSERT_LT(walk, kFrameNever);
+  const DestroyScoreEvaluation material;
+  EvaluationParams p;
+  p.threat = 0.5;
+  p.threat_frames = walk;
+  const DestroyScoreEvaluation threat(p);
+  double loss[2];
+  threat.threatened(*f.fm, s, loss);
+  const double hatchery = material.side_score(*f.fm, s, Player::kMin);
+  EXPECT_DOUBLE_EQ(loss[index_of(Player::kMin)], hatchery);  // undefended: all of it
+  EXPECT_DOUBLE_EQ(loss[index_of(Player::kMax)], 0.0);        // no enemy army at all
+  const double sum = hatchery + material.side_score(*f.fm, s, Player::kMax);
+  EXPECT_NEAR(threat.value(*f.fm, s), material.value(*f.fm, s) + 0.5 * hatchery / sum, 1e-12);
+  // One frame short of the walk: out of reach.
+  EvaluationParams near = p;
+  near.threat_frames = walk - 1;
+  DestroyScoreEvaluation(near).threatened(*f.fm, s, loss);
+  EXPECT_DOUBLE_EQ(loss[index_of(Player::kMin)], 0.0);
+  // A weaker defence loses part of the base, a stronger one none.
+  GameState weak = s, strong = s;
+  f.add(weak, Player::kMin, "Zerg_Zergling", 6, 15);
+  threat.threatened(*f.fm, weak, loss);
+  EXPECT_GT(loss[index_of(Player::kMin)], 0.0);
+  EXPECT_LT(loss[index_of(Player::kMin)], hatchery);
+  f.add(strong, Player::kMin, "Zerg_Zergling", 40, 15);
+  threat.threatened(*f.fm, strong, loss);
+  EXPECT_DOUBLE_EQ(loss[index_of(Player::kMin)], 0.0);
+  // Values stay within [-1, 1]; bad weights are refused.
+  EvaluationParams full = p;
+  full.threat = 1.0;
+  GameState bare;
+  f.add(bare, Player::kMax, "Terran_Marine", 12, 14);
+  f.add(bare, Player::kMin, "Zerg_Hatchery", 1, 15);
+  const double v = DestroyScoreEvaluation(full).value(*f.fm, bare);
+  EXPECT_LE(v, 1.0);
+  EXPECT_GE(v, -1.0);
+  EvaluationParams bad;
+  bad.threat = -0.1;
+  EXPECT_THROW(DestroyScoreEvaluation{bad}, InvalidArgument);
+  bad.threat = std::nan("");
+  EXPECT_THROW(DestroyScoreEvaluation{bad}, InvalidArgument);
+}
+
 // contact_among (the enemies of the group's region given as a list, in any order) answers what
 // contact's scan of every group answers, along random playouts with fights and moves under way.
 TEST(ForwardModel, ContactAmongAListOfTheRegionsEnemiesIsContact) {

@@ -27,6 +27,16 @@ struct EvaluationParams {
   /// the default: at 0.1 MCTSCD beat material-only Negamax more often but self-play turned to
   /// draws and time stopped paying (docs/algorithms.md, "Evaluation and discount").
   double concentration = 0.0;
+  /// Weight t of the threat term: buildings that a stronger enemy army can reach within
+  /// `threat_frames` count as partly lost — v = material + t * (L_min - L_max) / (F + E), where
+  /// L_p sums, over each region holding p's buildings, their worth times 1 - D/A when the
+  /// Lanchester strength A of the enemy's mobile groups that can arrive there in time exceeds the
+  /// strength D of p's own that can (with the buildings themselves). It values a position whose
+  /// fights lie past the horizon: an army next to an undefended base is worth more than the same
+  /// army far away, and a base left bare beside the enemy's army less (docs/algorithms.md). 0 =
+  /// off, the default.
+  double threat = 0.0;
+  Frame threat_frames = 720;  ///< how far ahead the threat term looks (travel frames)
   void validate() const;  ///< throws InvalidArgument naming the field
 };
 
@@ -39,6 +49,8 @@ class DestroyScoreEvaluation final : public Evaluation {
   double side_score(const ForwardModel& m, const GameState& s, Player p) const noexcept;
   /// The share of p's mobile worth in the region where most of it stands (0 when it has none).
   double concentration(const ForwardModel& m, const GameState& s, Player p) const noexcept;
+  /// L_p of the threat term (see EvaluationParams::threat), in destroy score, for p = kMax and kMin.
+  void threatened(const ForwardModel& m, const GameState& s, double (&loss)[2]) const noexcept;
 
  private:
   double worth(const ForwardModel& m, const Group& g) const noexcept;

@@ -42,8 +42,9 @@ struct PlannerConfig {
   /// algorithms` (or algorithms_help()) lists every algorithm with its keys and defaults.
   std::string algorithm = "mctscd";
   model::ModelParams model;          ///< the planner's forward model (spec keys combat, retreat, convoy override)
-  /// How searches value a state: the material balance, and army concentration at the weight
-  /// `concentration` (spec key of the same name; 0 by default, docs/algorithms.md says why).
+  /// How searches value a state: the material balance, army concentration at the weight
+  /// `concentration` and threatened bases at the weight `threat` (spec keys of the same names;
+  /// both 0 by default, docs/algorithms.md says why).
   model::EvaluationParams evaluation;
   int threads = 1;                   ///< search workers, 1..16 (spec key threads overrides)
   sched::Backend backend = sched::Backend::kAuto;
