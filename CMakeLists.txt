@@ -30,6 +30,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ${STARALGO_PIC})
+# Position-independent code without semantic interposition: by default GCC must assume any
+# global function of a -fPIC object may be replaced at load time, so it neither inlines one
+# into its callers in the same file nor calls it directly. Nothing interposes into staralgo (the
+# CLI, the Python module, a bot's DLL), and the search's hot functions call each other across
+# that boundary (docs/benchmarks.md, "Position-independent code").
+if(STARALGO_PIC AND NOT WIN32 AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()

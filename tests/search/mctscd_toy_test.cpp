@@ -143,9 +143,13 @@ TEST(MctscdToy, TreeParallelFindsTheBestMoveToo) {
   EXPECT_GE(r.stats.iterations, 29990u);  // every claimed iteration ran
 }
 
+}  // namespace
+
 // The two-pick game with a slow apply: two workers of one shared tree that draw the same new
 // move are then both building its child at once, the window in which a publication that does
-// not re-check the list it read would leave two children for one move.
+// not re-check the list it read would leave two children for one move. Outside the anonymous
+// namespace, so the explicit instantiation below has external linkage (an internal one warns
+// about each member no test calls).
 class SlowApplyTwoPickGame : public test::TwoPickGame {
  public:
   using test::TwoPickGame::TwoPickGame;
@@ -154,7 +158,6 @@ class SlowApplyTwoPickGame : public test::TwoPickGame {
     test::TwoPickGame::apply(s, m, mv);
   }
 };
-}  // namespace
 template class Mctscd<SlowApplyTwoPickGame>;
 namespace {
 
