@@ -43,6 +43,7 @@ add_library(staralgo_model STATIC
   model/fight_memo.cpp
   model/action_generator.cpp
   model/bias_policy.cpp
+  model/army_strength.cpp
   model/squad_scripts.cpp
   model/portfolio_game.cpp
   model/evaluation.cpp

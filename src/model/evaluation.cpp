@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "army_strength.h"
 #include "staralgo/core/error.h"
 
 namespace staralgo::model {
@@ -53,46 +54,19 @@ double DestroyScoreEvaluation::concentration(const ForwardModel& m, const GameSt
   return *std::max_element(there, there + n) / total;
 }
 
-namespace {
-
-// Lanchester's square law over two lists of groups (as ScriptPortfolio::strength_ratio): a
-// side's strength is its summed damage rate, each unit's rate its mean over the other side's
-// units, times its summed hit points.
-double strength(const ForwardModel& m, const GameState& s, const std::uint8_t* x, int nx, const std::uint8_t* y, int ny) noexcept {
-  double targets = 0;
-  for (int j = 0; j < ny; ++j) targets += s.group(y[j]).count;
-  if (targets <= 0) return 0;
-  double attack = 0, hp = 0;
-  for (int i = 0; i < nx; ++i) {
-    const Group& a = s.group(x[i]);
-    double rate = 0;
-    for (int j = 0; j < ny; ++j) {
-      const Group& b = s.group(y[j]);
-      rate += static_cast<double>(m.damage().dpf(a.player, a.type, b.type)) * b.count;
-    }
-    attack += a.count * rate / targets;
-    hp += a.count * (static_cast<double>(a.hp) / kHpOne);
-  }
-  return attack * hp;
-}
-
-}  // namespace
-
 void DestroyScoreEvaluation::threatened(const ForwardModel& m, const GameState& s, double (&loss)[2]) const noexcept {
   loss[0] = loss[1] = 0;
   const Frame now = s.frame();
   const Frame horizon = params_.threat_frames;
-  // When each mobile group can stand in a region: where it is (or is going), the rest of its
-  // move, then the walk at its own speed.
+  // Whether a mobile group can stand in region r in time: the rest of its move, then the walk
+  // from where it is going (or stands) at its own speed.
   auto arrives = [&](const Group& g, RegionId r) {
     const bool moving = g.order == Order::kMove || g.order == Order::kRetreat;
-    const RegionId from = moving ? g.target : g.region;
-    const double rest = moving ? std::max<Frame>(0, g.end - now) : 0;
-    if (from == r) return rest <= horizon;
-    const float speed = m.damage().speed(g.player, g.type);
-    if (speed <= 0) return false;
-    const float d = g.is_flyer() ? m.graph().air_distance(from, r) : m.graph().ground_distance(from, r);
-    return std::isfinite(d) && rest + static_cast<double>(d / speed) <= horizon;
+    Group from = g;
+    from.region = moving ? g.target : g.region;
+    const Frame walk = m.travel_frames(from, r);
+    const std::int64_t rest = moving ? std::max<std::int64_t>(0, std::int64_t{g.end} - now) : 0;
+    return walk < kFrameNever && rest + walk <= horizon;
   };
   bool done[kMaxGroups] = {};
   for (int i = 0; i < s.size(); ++i) {
@@ -100,7 +74,7 @@ void DestroyScoreEvaluation::threatened(const ForwardModel& m, const GameState& 
     if (done[i] || !b.is_building() || b.count == 0) continue;
     const Player q = b.player;
     const RegionId r = b.region;
-    std::uint8_t att[kMaxGroups], def[kMaxGroups], base[kMaxGroups];
+    std::int16_t att[kMaxGroups], def[kMaxGroups], base[kMaxGroups];
     int na = 0, nd = 0, nb = 0;
     double worth_there = 0;
     for (int j = 0; j < s.size(); ++j) {
@@ -110,11 +84,11 @@ void DestroyScoreEvaluation::threatened(const ForwardModel& m, const GameState& 
         if (g.player == q && g.region == r) {
           done[j] = true;
           worth_there += worth(m, g);
-          base[nb++] = static_cast<std::uint8_t>(j);
+          base[nb++] = static_cast<std::int16_t>(j);
         }
       } else if (arrives(g, r)) {
-        if (g.player == q) def[nd++] = static_cast<std::uint8_t>(j);
-        else att[na++] = static_cast<std::uint8_t>(j);
+        if (g.player == q) def[nd++] = static_cast<std::int16_t>(j);
+        else att[na++] = static_cast<std::int16_t>(j);
       }
     }
     if (na == 0) continue;
@@ -133,8 +107,8 @@ void DestroyScoreEvaluation::threatened(const ForwardModel& m, const GameState& 
       if (hurts) loss[index_of(q)] += worth_there;
       continue;
     }
-    const double a = strength(m, s, att, na, def, nd), d = strength(m, s, def, nd, att, na);
-    if (a > d) loss[index_of(q)] += worth_there * (1.0 - d / a);
+    const detail::ArmyStrengths st = detail::army_strengths(m.damage(), s, att, na, def, nd);
+    if (st.ours > st.theirs) loss[index_of(q)] += worth_there * (1.0 - st.theirs / st.ours);
   }
 }
 
@@ -146,7 +120,8 @@ double DestroyScoreEvaluation::value(const ForwardModel& m, const GameState& s) 
   if (params_.threat > 0 && sum > 0) {
     double loss[2];
     threatened(m, s, loss);
-    v = std::clamp(material + params_.threat * (loss[index_of(Player::kMin)] - loss[index_of(Player::kMax)]) / sum, -1.0, 1.0);
+    // Within [-1, 1] without a clamp: L_p is at most p's own building worth, t at most 1.
+    v = material + params_.threat * (loss[index_of(Player::kMin)] - loss[index_of(Player::kMax)]) / sum;
   }
   const double w = params_.concentration;
   if (w <= 0) return v;

@@ -444,12 +444,12 @@ void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> ac
   if (simultaneous) s.set_first_mover(opponent(s.first_mover()));
 }
 
-namespace {
 #if defined(_MSC_VER)
 #define STARALGO_NOINLINE __declspec(noinline)
 #else
 #define STARALGO_NOINLINE __attribute__((noinline))
 #endif
+namespace {
 // The per-thread region -> mark map of ForwardModel::advance (see there).
 STARALGO_NOINLINE std::uint8_t* region_marks() noexcept {
   static thread_local std::uint8_t marks[kMaxRegions];

@@ -282,15 +282,18 @@ TEST(Evaluation, ThreatCountsBasesAStrongerArmyCanReachInTime) {
   f.add(strong, Player::kMin, "Zerg_Zergling", 40, 15);
   threat.threatened(*f.fm, strong, loss);
   EXPECT_DOUBLE_EQ(loss[index_of(Player::kMin)], 0.0);
-  // Values stay within [-1, 1]; bad weights are refused.
+  // Two buildings in one region: each counted once, so an undefended base loses exactly its
+  // owner's worth, and at t = 1 the value reaches F / (F + E), inside [-1, 1] without a clamp.
   EvaluationParams full = p;
   full.threat = 1.0;
-  GameState bare;
-  f.add(bare, Player::kMax, "Terran_Marine", 12, 14);
-  f.add(bare, Player::kMin, "Zerg_Hatchery", 1, 15);
-  const double v = DestroyScoreEvaluation(full).value(*f.fm, bare);
-  EXPECT_LE(v, 1.0);
-  EXPECT_GE(v, -1.0);
+  GameState two = s;
+  f.add(two, Player::kMin, "Zerg_Spawning_Pool", 1, 15);
+  const DestroyScoreEvaluation all_in(full);
+  all_in.threatened(*f.fm, two, loss);
+  const double e = material.side_score(*f.fm, two, Player::kMin), fm = material.side_score(*f.fm, two, Player::kMax);
+  EXPECT_GT(e, hatchery);
+  EXPECT_DOUBLE_EQ(loss[index_of(Player::kMin)], e);
+  EXPECT_NEAR(all_in.value(*f.fm, two), fm / (fm + e), 1e-12);
   EvaluationParams bad;
   bad.threat = -0.1;
   EXPECT_THROW(DestroyScoreEvaluation{bad}, InvalidArgument);
