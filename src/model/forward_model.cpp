@@ -378,9 +378,20 @@ void ForwardModel::schedule_attacks(GameState& s, RegionId r) const noexcept {
 
 void ForwardModel::apply(GameState& s, Player p, std::span<const GroupAction> actions) const noexcept {
   const Frame now = s.frame();
-  bool ready[2] = {false, false};
-  for (const Group& g : s.groups()) ready[index_of(g.player)] |= !g.is_building() && g.end <= now;
-  const bool simultaneous = ready[0] && ready[1];
+  // Both players ready (a simultaneous decision point)? The scan stops at the first ready group
+  // of the side not yet seen to be ready (a playout asks this at every squad's decision).
+  bool simultaneous = false;
+  {
+    bool ready[2] = {false, false};
+    for (const Group& g : s.groups()) {
+      if (g.is_building() || g.end > now) continue;
+      ready[index_of(g.player)] = true;
+      if (ready[0] && ready[1]) {
+        simultaneous = true;
+        break;
+      }
+    }
+  }
   RegionId attack_regions[kMaxGroups];
   int n_attack = 0;
   for (const GroupAction& ga : actions) {
