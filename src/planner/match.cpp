@@ -344,6 +344,9 @@ namespace {
 // What plan() would reject must not reach the world: the match builds its state from the
 // scenario directly, so each side's observation goes through the planner's checks first.
 void validate_scenario(const Scenario& scenario, Planner& planner) {
+  if (scenario.frame_limit <= scenario.frame)
+    throw InvalidArgument(fmt::format("scenario '{}': frame_limit {} is not after its start frame {}: no game would be played",
+                                      scenario.name, scenario.frame_limit, scenario.frame));
   for (int side = 0; side < 2; ++side) {
     try {
       (void)planner.observe(scenario.snapshot(side));

@@ -234,7 +234,14 @@ Scenario parse_scenario(const std::string& text, const model::RegionGraph& graph
   if (j.contains("description")) s.description = r.string(j["description"], "description");
   if (j.contains("map")) s.map = resolve_map(r.string(j["map"], "map"), folder);
   if (j.contains("frame")) s.frame = static_cast<Frame>(r.integer(j["frame"], "frame", 0, 24 * 3600 * 4));
-  if (j.contains("frame_limit")) s.frame_limit = static_cast<Frame>(r.integer(j["frame_limit"], "frame_limit", 24, 24 * 3600 * 4));
+  // Games last ten minutes from the start unless the file says otherwise; a limit at or before
+  // the start would end every game before its first decision, as a silent draw.
+  s.frame_limit = s.frame + kDefaultGameFrames;
+  if (j.contains("frame_limit")) {
+    s.frame_limit = static_cast<Frame>(r.integer(j["frame_limit"], "frame_limit", 24, 24 * 3600 * 4));
+    if (s.frame_limit <= s.frame)
+      r.fail("frame_limit", fmt::format("{} is not after the scenario's start frame {}: no game would be played", s.frame_limit, s.frame));
+  }
   if (!j.contains("sides")) r.fail("scenario", "missing 'sides'");
   const json& sides = r.array(j["sides"], "sides");
   if (sides.size() != 2) r.fail("sides", fmt::format("needs exactly 2 sides, has {}", sides.size()));

@@ -145,6 +145,17 @@ TEST(Match, BadConfigurationsAreNamed) {
   c.decision_interval = 0;
   EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 0, c), InvalidArgument);
   EXPECT_THROW(play_game(s, g, algo("hold"), algo("hold"), 2, MatchConfig{}), InvalidArgument);
+  // A scenario built in code whose limit does not lie after its start: no game could be
+  // played, so it is an error that names both frames, not a silent draw.
+  Scenario late = s;
+  late.frame = 20000;
+  late.frame_limit = 14400;
+  try {
+    play_game(late, g, algo("hold"), algo("hold"), 0, capped(1));
+    ADD_FAILURE() << "a game whose limit precedes its start was played";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("frame_limit 14400 is not after its start frame 20000"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

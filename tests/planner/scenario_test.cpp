@@ -66,6 +66,16 @@ TEST(Scenario, PlacementsResolve) {
   EXPECT_EQ(snap.enemies.size(), 2u);  // the marines and the command center
 }
 
+// Without a frame_limit a game lasts ten minutes from the scenario's start, whatever that start:
+// a late-game scenario must not end before its first decision.
+TEST(Scenario, GamesLastTenMinutesFromTheStartByDefault) {
+  const model::RegionGraph g = test::grid_graph();
+  EXPECT_EQ(parse_scenario(R"({"sides": [{}, {}]})", g).frame_limit, kDefaultGameFrames);
+  const Scenario late = parse_scenario(R"({"frame": 20000, "sides": [{}, {}]})", g);
+  EXPECT_EQ(late.frame_limit, 20000 + kDefaultGameFrames);
+  EXPECT_EQ(parse_scenario(R"({"frame": 20000, "frame_limit": 20024, "sides": [{}, {}]})", g).frame_limit, 20024);
+}
+
 TEST(Scenario, MalformedFilesNameTheProblem) {
   const model::RegionGraph g = test::grid_graph();
   auto fails = [&](const char* text, const std::string& needle) {
@@ -86,6 +96,7 @@ TEST(Scenario, MalformedFilesNameTheProblem) {
   fails(R"({"sides": [{"squads": [{"units": [{"type": "Terran_Marine", "at": {"region": 99}}]}]}, {}]})", "outside 0..16");
   fails(R"({"sides": [{"upgrades": "Terran_Infantry_Weapons=7"}, {}]})", "sides[0].upgrades");
   fails(R"({"sides": [{"production": [{"units": []}]}, {}]})", "missing 'every'");
+  fails(R"({"frame": 9000, "frame_limit": 9000, "sides": [{}, {}]})", "t.json: frame_limit: 9000 is not after the scenario's start frame 9000");
   EXPECT_THROW(load_scenario("/nonexistent/s.json", g), ParseError);
 }
 

@@ -28,12 +28,17 @@ struct ScenarioSide {
   std::vector<Production> production;
 };
 
+/// How long a scenario's games last when its file names no frame_limit: ten minutes.
+inline constexpr Frame kDefaultGameFrames = 24 * 60 * 10;
+
 struct Scenario {
   std::string name;
   std::string description;
   std::string map;            ///< map file resolved against the scenario's folder ("" when none)
   Frame frame = 0;
-  Frame frame_limit = 24 * 60 * 10;  ///< arena games end here (decided by destroy score)
+  /// Arena games end here (decided by destroy score); must lie after `frame`. A scenario file
+  /// without one gets frame + kDefaultGameFrames.
+  Frame frame_limit = kDefaultGameFrames;
   std::array<ScenarioSide, 2> sides;  ///< [0] plans by default ("own"), [1] is its enemy
 
   /// What side `side` (0 or 1) observes: its squads and buildings, the other side as enemies
