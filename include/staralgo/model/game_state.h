@@ -75,6 +75,10 @@ class GameState {
 
   /// Appends a group; false when the state is full (the API boundary turns that into an error).
   bool add(const Group& g) noexcept {
+    // Per-player tables of two (ForwardModel, evaluation) are indexed by index_of(player): a
+    // group of neither side would read past them. Only the root builder and the world add
+    // groups, and both name a side.
+    STARALGO_DCHECK(g.player == Player::kMax || g.player == Player::kMin);
     if (size_ >= kMaxGroups) return false;
     groups_[size_++] = g;
     return true;
