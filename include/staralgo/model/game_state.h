@@ -76,8 +76,9 @@ class GameState {
   /// Appends a group; false when the state is full (the API boundary turns that into an error).
   bool add(const Group& g) noexcept {
     // Per-player tables of two (ForwardModel, evaluation) are indexed by index_of(player): a
-    // group of neither side would read past them. Only the root builder and the world add
-    // groups, and both name a side.
+    // group of neither side would read past them. The root builder, the match world and
+    // production add groups, and each names a side (ForwardModel rejects a production entry
+    // without one when it is built).
     STARALGO_DCHECK(g.player == Player::kMax || g.player == Player::kMin);
     if (size_ >= kMaxGroups) return false;
     groups_[size_++] = g;
