@@ -79,6 +79,10 @@ const ParamSchema<Settings>& schema() {
                                  [](Settings& x) -> auto& { return x.tree_policy; });
     t.number("c", 0, 100, "UCB1 exploration constant (values are in [-1, 1])", [](Settings& x) -> auto& { return x.engine.exploration_c; });
     t.number("root_c", -1, 100, "UCB1 exploration constant at the root (-1: c)", [](Settings& x) -> auto& { return x.engine.root_exploration_c; });
+    t.number("c_growth", 0, 100, "UCB1 constant growing with a node's visits N: c * (1 + c_growth * ln(N / c_base)) above c_base (0: off)",
+             [](Settings& x) -> auto& { return x.engine.exploration_growth; });
+    t.number("c_base", 1, 1e9, "visits above which the UCB1 constant grows (with c_growth)",
+             [](Settings& x) -> auto& { return x.engine.exploration_base; });
     t.number("eps", 0, 1, "exploration probability of the epsilon-greedy policies", [](Settings& x) -> auto& { return x.engine.epsilon; });
     t.number("pw_c", 0.01, 1000, "progressive widening: children allowed = pw_c * visits^pw_alpha",
              [](Settings& x) -> auto& { return x.engine.pw_c; });

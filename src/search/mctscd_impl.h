@@ -206,7 +206,9 @@ struct Mctscd<G>::Impl {
     const double n_parent =
         std::max(1.0, static_cast<double>(p.visits.load(std::memory_order_relaxed)) + p.vloss.load(std::memory_order_relaxed));
     const double log_n = std::log(n_parent);
-    const double c_explore = p.depth == 0 && params.root_exploration_c >= 0 ? params.root_exploration_c : params.exploration_c;
+    double c_explore = p.depth == 0 && params.root_exploration_c >= 0 ? params.root_exploration_c : params.exploration_c;
+    if (params.exploration_growth > 0 && n_parent > params.exploration_base)
+      c_explore *= 1 + params.exploration_growth * std::log(n_parent / params.exploration_base);
     std::uint32_t best = kNullNode;
     double best_score = -1e300;
     for (std::uint32_t c = p.first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {

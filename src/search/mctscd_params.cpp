@@ -14,6 +14,10 @@ void MctscdParams::validate() const {
   if (!(exploration_c >= 0) || !std::isfinite(exploration_c)) bad("exploration_c", exploration_c, "must be finite and >= 0");
   if (!std::isfinite(root_exploration_c) || root_exploration_c > 100)
     bad("root_exploration_c", root_exploration_c, "must be finite and <= 100 (negative: exploration_c)");
+  if (!(exploration_growth >= 0 && exploration_growth <= 100))
+    bad("exploration_growth", exploration_growth, "must be in [0, 100]");
+  if (!(exploration_base >= 1) || !std::isfinite(exploration_base))
+    bad("exploration_base", exploration_base, "must be finite and >= 1");
   if (!(epsilon >= 0 && epsilon <= 1)) bad("epsilon", epsilon, "must be in [0, 1]");
   if (!(pw_c > 0) || !std::isfinite(pw_c)) bad("pw_c", pw_c, "must be finite and > 0");
   if (!(pw_alpha > 0 && pw_alpha <= 1)) bad("pw_alpha", pw_alpha, "must be in (0, 1]");

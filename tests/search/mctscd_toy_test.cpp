@@ -540,6 +540,34 @@ TEST(MctscdToy, TheRootsOwnExplorationConstantSpreadsTheRootsVisits) {
   EXPECT_THROW(bad.validate(), InvalidArgument);
 }
 
+TEST(MctscdToy, AGrowingExplorationConstantWidensOnlyNodesPastItsBase) {
+  const test::TwoPickGame g(better_first_pick());
+  InlineExecutor ex;
+  auto worse_visits = [&](double growth, double base) {
+    MctscdParams p = toy_params();
+    p.pw_c = 100;
+    p.exploration_growth = growth;
+    p.exploration_base = base;
+    const auto res = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(400), ex);
+    EXPECT_EQ(res.move.pick, 1) << "growth " << growth << " base " << base;
+    std::uint64_t v = 0;
+    for (int k = 0; k < res.n_children; ++k)
+      if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) v = res.children[k].visits;
+    return v;
+  };
+  const std::uint64_t plain = worse_visits(0, 1000);
+  // No node of a 400-iteration search passes a base of 1,000 visits: the same search.
+  EXPECT_EQ(worse_visits(2, 1000), plain);
+  // Past a base of 20 visits the root explores wider, and still chooses the better move.
+  EXPECT_GT(worse_visits(2, 20), plain + plain / 2);
+  MctscdParams bad;
+  bad.exploration_growth = -1;
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+  bad = MctscdParams{};
+  bad.exploration_base = std::nan("");
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+}
+
 TEST(MctscdToy, ParamsValidateNamesTheField) {
   MctscdParams p;
   p.epsilon = 2;

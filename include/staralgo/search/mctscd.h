@@ -57,6 +57,14 @@ struct MctscdParams {
   /// "MCTS based on simple regret", AAAI 2012); plan stability's test between the chosen and the
   /// current move reads the siblings' visits too.
   double root_exploration_c = -1.0;
+  /// Exploration that widens with a node's visits (0: off, the constant above everywhere). A
+  /// node with N visits explores with c * (1 + exploration_growth * ln(N / exploration_base))
+  /// once N exceeds exploration_base, as AlphaZero's c(s) grows with log N (Silver et al.,
+  /// Science 2018). A short search, whose nodes stay below the base, plays as with the plain
+  /// constant; a longer one spends its extra visits at its busiest nodes on their
+  /// less-visited siblings, which a fixed constant starves as the log term flattens.
+  double exploration_growth = 0.0;
+  double exploration_base = 1000.0;
   double epsilon = 0.2;              ///< exploration probability of the epsilon-greedy policies
   double pw_c = 2.0;                 ///< progressive widening: children allowed = pw_c * N^pw_alpha
   double pw_alpha = 0.5;
