@@ -63,6 +63,13 @@ if(TARGET staralgo)
   add_test(NAME cli.variant_mirrors_play
            COMMAND ${STARALGO_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_play.py ${SA} ${PROJECT_SOURCE_DIR}/scripts ${PROJECT_SOURCE_DIR}/data/scenarios)
   set_tests_properties(cli.variant_mirrors_play PROPERTIES LABELS "unit;cli" TIMEOUT 600 PASS_REGULAR_EXPRESSION "variants: 0 failures")
+  # The root-convergence tool (docs/results.md, "Strength with time") runs on a small case and
+  # prints its table: caps 1 and 50 against a 300-iteration reference, two seeds.
+  add_test(NAME cli.root_convergence_runs
+           COMMAND ${STARALGO_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/root_convergence.py --staralgo ${SA} --iterations 1,50
+                   --reference 300 --seeds 2 ${SC}/fightingspirit-mid.json ${SC}/python-mid.json)
+  set_tests_properties(cli.root_convergence_runs PROPERTIES LABELS "unit;cli" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "2 scenarios, 2 seeds a cap.*\\| 1 \\| [01][.][0-9]+ \\([0-4] / 4\\) \\| [01][.][0-9]+ \\|.*\\| 50 \\|")
   # Every hostile input we know of is a named error or a correct run: no internal error, crash,
   # hang or raw binary on stderr (the reliability issue's list and the fuzz regressions).
   add_test(NAME cli.bad_inputs_give_named_errors
