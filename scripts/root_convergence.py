@@ -5,8 +5,9 @@ For every scenario, plans once with a long search (the reference, two seeds) and
 (seeds 1..S) at each of a list of iteration caps, and reports per cap:
   agree     the share of (scenario, seed) plans whose root choice (the chosen option's script,
             goal and fight, as `staralgo plan --json` lists it) is the reference's;
-  unanimous the share of scenarios where every seed chose the same (so a disagreement there is
-            the search's bias at that cap, not its noise).
+  unanimous the share of scenarios where every seed chose the same;
+  wrong alike the share of scenarios where every seed chose the same and not the reference's
+            choice: the search's bias at that cap, not its noise.
 The two reference seeds' agreement bounds what the figure can reach. Deterministic (iteration
 caps, no wall clock), so it runs on a busy machine.
 
@@ -60,13 +61,14 @@ def main() -> int:
     ref_ref = sum(r0 == r1 for r0, r1 in refs.values())
     print(f"{len(scenarios)} scenarios, {a.seeds} seeds a cap; reference {ref_spec} at {a.reference} iterations "
           f"(its two seeds agree on {ref_ref} of {len(scenarios)})")
-    print(f"| {a.spec}: iterations | agree with the reference | unanimous across seeds |")
-    print("|---|---|---|")
+    print(f"| {a.spec}: iterations | agree with the reference | unanimous across seeds | wrong alike |")
+    print("|---|---|---|---|")
     for cap in caps:
         agree = sum(runs[(sc, cap, s)] == refs[sc][0] for sc in scenarios for s in range(1, a.seeds + 1))
-        unanimous = sum(len({runs[(sc, cap, s)] for s in range(1, a.seeds + 1)}) == 1 for sc in scenarios)
+        alike = [sc for sc in scenarios if len({runs[(sc, cap, s)] for s in range(1, a.seeds + 1)}) == 1]
+        wrong = sum(runs[(sc, cap, 1)] != refs[sc][0] for sc in alike)
         n = len(scenarios) * a.seeds
-        print(f"| {cap} | {agree / n:.3f} ({agree} / {n}) | {unanimous / len(scenarios):.3f} |")
+        print(f"| {cap} | {agree / n:.3f} ({agree} / {n}) | {len(alike) / len(scenarios):.3f} | {wrong / len(scenarios):.3f} |")
     return 0
 
 

@@ -69,7 +69,7 @@ if(TARGET staralgo)
            COMMAND ${STARALGO_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/root_convergence.py --staralgo ${SA} --iterations 1,50
                    --reference 300 --seeds 2 ${SC}/fightingspirit-mid.json ${SC}/python-mid.json)
   set_tests_properties(cli.root_convergence_runs PROPERTIES LABELS "unit;cli" TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "2 scenarios, 2 seeds a cap.*\\| 1 \\| [01][.][0-9]+ \\([0-4] / 4\\) \\| [01][.][0-9]+ \\|.*\\| 50 \\|")
+                       PASS_REGULAR_EXPRESSION "2 scenarios, 2 seeds a cap.*\\| 1 \\| [01][.][0-9]+ \\([0-4] / 4\\) \\| [01][.][0-9]+ \\| [01][.][0-9]+ \\|.*\\| 50 \\|")
   # Every hostile input we know of is a named error or a correct run: no internal error, crash,
   # hang or raw binary on stderr (the reliability issue's list and the fuzz regressions).
   add_test(NAME cli.bad_inputs_give_named_errors

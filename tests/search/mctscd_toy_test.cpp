@@ -513,21 +513,32 @@ TEST(MctscdToy, TheLineFromAnotherRootMoveIsTheTreesAnswerBelowIt) {
   }
 }
 
-TEST(MctscdToy, TheRootsOwnExplorationConstantSpreadsTheRootsVisits) {
+// Visits of the worse root move (pick 2) in a 400-iteration search of the two-pick game with
+// wide progressive widening and `tune` applied to the toy parameters; the search must still
+// choose the better move (pick 1) and return its two-decision line.
+template <class Tune>
+std::uint64_t worse_move_visits(Tune tune) {
   const test::TwoPickGame g(better_first_pick());
   InlineExecutor ex;
-  auto worse_visits = [&](double root_c, double c) {
-    MctscdParams p = toy_params();
-    p.pw_c = 100;
-    p.exploration_c = c;
-    p.root_exploration_c = root_c;
-    const auto res = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(400), ex);
-    EXPECT_EQ(res.move.pick, 1) << "root_c " << root_c;
-    EXPECT_EQ(res.line_length, 2);
-    std::uint64_t v = 0;
-    for (int k = 0; k < res.n_children; ++k)
-      if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) v = res.children[k].visits;
-    return v;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;
+  tune(p);
+  const auto res = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(400), ex);
+  EXPECT_EQ(res.move.pick, 1);
+  EXPECT_EQ(res.line_length, 2);
+  std::uint64_t v = 0;
+  for (int k = 0; k < res.n_children; ++k)
+    if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) v = res.children[k].visits;
+  return v;
+}
+
+TEST(MctscdToy, TheRootsOwnExplorationConstantSpreadsTheRootsVisits) {
+  auto worse_visits = [](double root_c, double c) {
+    SCOPED_TRACE(testing::Message() << "root_c " << root_c << " c " << c);
+    return worse_move_visits([&](MctscdParams& p) {
+      p.exploration_c = c;
+      p.root_exploration_c = root_c;
+    });
   };
   // Negative: the same search as with c at the root.
   EXPECT_EQ(worse_visits(-1, 0.5), worse_visits(0.5, 0.5));
@@ -541,19 +552,12 @@ TEST(MctscdToy, TheRootsOwnExplorationConstantSpreadsTheRootsVisits) {
 }
 
 TEST(MctscdToy, AGrowingExplorationConstantWidensOnlyNodesPastItsBase) {
-  const test::TwoPickGame g(better_first_pick());
-  InlineExecutor ex;
-  auto worse_visits = [&](double growth, double base) {
-    MctscdParams p = toy_params();
-    p.pw_c = 100;
-    p.exploration_growth = growth;
-    p.exploration_base = base;
-    const auto res = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(400), ex);
-    EXPECT_EQ(res.move.pick, 1) << "growth " << growth << " base " << base;
-    std::uint64_t v = 0;
-    for (int k = 0; k < res.n_children; ++k)
-      if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{2})) v = res.children[k].visits;
-    return v;
+  auto worse_visits = [](double growth, double base) {
+    SCOPED_TRACE(testing::Message() << "growth " << growth << " base " << base);
+    return worse_move_visits([&](MctscdParams& p) {
+      p.exploration_growth = growth;
+      p.exploration_base = base;
+    });
   };
   const std::uint64_t plain = worse_visits(0, 1000);
   // No node of a 400-iteration search passes a base of 1,000 visits: the same search.
