@@ -484,35 +484,47 @@ void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
   std::uint8_t* const mark_of_region = region_marks();
   constexpr std::uint8_t kContested = 4;
   static_assert(kContested + kMaxGroups <= 256, "a region's mark is one byte");
+  const bool skip_quiet_exits = params_.skip_quiet_exits;
   for (int guard = 0; guard < 100000; ++guard) {
-    // One pass: is the game over, is anyone ready, and when is the next event.
+    // One pass: is the game over, is anyone ready, and when is the next event. The ends of the
+    // exposure windows of groups leaving a region (`exiting`) are events only where the other
+    // side is present (ModelParams::skip_quiet_exits), which the region marks below tell.
     const Frame now = s.frame();
     Frame next = kFrameNever;
     bool any[2] = {false, false}, mobile[2] = {false, false}, ready = false;
-    for (const Group& g : s.groups()) {
+    std::uint8_t exiting[kMaxGroups];
+    int n_exiting = 0;
+    for (int i = 0; i < s.size(); ++i) {
+      const Group& g = s.group(i);
       any[index_of(g.player)] = true;
       if (g.is_building()) continue;
       mobile[index_of(g.player)] = true;
       ready |= g.end <= now;
       next = std::min(next, g.end);
-      if ((g.order == Order::kMove || g.order == Order::kRetreat) && now - g.start < params_.disengage_frames)
-        next = std::min(next, g.start + params_.disengage_frames);
+      if ((g.order == Order::kMove || g.order == Order::kRetreat) && now - g.start < params_.disengage_frames) {
+        if (skip_quiet_exits) exiting[n_exiting++] = static_cast<std::uint8_t>(i);
+        else next = std::min(next, g.start + params_.disengage_frames);
+      }
     }
     if (ready || !any[0] || !any[1] || (!mobile[0] && !mobile[1])) return;
-    if (!production_.empty()) next = std::min(next, next_spawn(now));
-    if (next <= now) next = now + 1;
-    const bool capped = next > limit;
-    if (capped) next = std::max(limit, now);
-    const float dt = static_cast<float>(next - now);
 
-    // Fights in every region in contact progress by dt. Only regions holding groups of both
-    // players can be in contact (a cheap filter before the pairwise test).
+    // Fights in every region in contact progress by the step. Only regions holding groups of
+    // both players can be in contact (a cheap filter before the pairwise test).
     int nr = 0;
     for (const Group& g : s.groups()) {
       std::uint8_t& mark = mark_of_region[g.region];
       if (mark == 0) regions[nr++] = g.region;
       mark |= static_cast<std::uint8_t>(1u << index_of(g.player));
     }
+    for (int k = 0; k < n_exiting; ++k) {
+      const Group& g = s.group(exiting[k]);
+      if (mark_of_region[g.region] == 3) next = std::min(next, g.start + params_.disengage_frames);
+    }
+    if (!production_.empty()) next = std::min(next, next_spawn(now));
+    if (next <= now) next = now + 1;
+    const bool capped = next > limit;
+    if (capped) next = std::max(limit, now);
+    const float dt = static_cast<float>(next - now);
     // Slot k: contested region contested[k] (in order of first appearance), its groups
     // members[first[k] .. first[k] + count[k]) in index order; slot_of[i]: group i's slot, or
     // kNoSlot outside contested regions.

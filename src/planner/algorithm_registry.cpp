@@ -54,6 +54,8 @@ const ParamSchema<PlannerConfig>& planner_schema() {
            [](PlannerConfig& c) -> auto& { return c.model.damage.tanks_fight_sieged; });
     t.flag("memo", "the forward model reuses fight answers already computed on this thread (0: simulate every fight; same plans)",
            [](PlannerConfig& c) -> auto& { return c.model.memo_fights; });
+    t.flag("quiet_exits", "a group leaving a region with no enemy ends its exposure there without a step of its own (0: a step at every exposure's end)",
+           [](PlannerConfig& c) -> auto& { return c.model.skip_quiet_exits; });
     t.number("concentration", 0, 1, "weight of the army-concentration term in the evaluation (0: material only)",
              [](PlannerConfig& c) -> auto& { return c.evaluation.concentration; });
     t.number("threat", 0, 1, "weight of the threat term: buildings a stronger enemy army can reach count as partly lost (0: off)",

@@ -151,6 +151,92 @@ TEST(ForwardModel, RetreatLeavesTheFightAfterTheExposureWindow) {
   EXPECT_GT(after_window, 1);
 }
 
+// ModelParams::skip_quiet_exits: the end of a leaving group's exposure window is a step only
+// where the other side stands. A group walking out of an empty region therefore does not cut a
+// fight elsewhere into two steps: the fight ends as it does without that group on the map.
+TEST(ForwardModel, AGroupLeavingAnEmptyRegionDoesNotCutAFightElsewhere) {
+  for (bool skip : {true, false}) {
+    ModelParams p;
+    p.skip_quiet_exits = skip;
+    ModelFixture f(p);
+    GameState fight;
+    f.add(fight, Player::kMax, "Terran_Marine", 9, 5);
+    f.add(fight, Player::kMin, "Zerg_Zergling", 11, 5);
+    f.fm->normalize_root(fight);
+    GameState with_walker = fight;
+    f.add(with_walker, Player::kMax, "Terran_Vulture", 2, 0);  // region 0 holds no enemy
+    f.fm->normalize_root(with_walker);
+    for (GameState* s : {&fight, &with_walker}) {
+      GroupAction attack{0, {Order::kAttack, 5}};
+      f.fm->apply(*s, Player::kMax, {&attack, 1});
+      if (s == &with_walker) {
+        GroupAction walk{2, {Order::kMove, 1}};
+        f.fm->apply(*s, Player::kMax, {&walk, 1});
+      }
+      GroupAction answer{1, {Order::kAttack, 5}};
+      f.fm->apply(*s, Player::kMin, {&answer, 1});
+      // Before the Vulture arrives (1,000 px at its top speed) and past its 48-frame window.
+      f.fm->advance(*s, 100);
+    }
+    const int walker = 2;
+    ASSERT_EQ(with_walker.size(), 3);
+    EXPECT_EQ(with_walker.group(walker).order, Order::kMove);
+    EXPECT_GT(with_walker.group(walker).end, with_walker.frame());
+    EXPECT_EQ(fight.frame(), with_walker.frame()) << "skip " << skip;
+    if (!skip) continue;  // a step at the window's end may round the fight's counts differently
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(fight.group(i).count, with_walker.group(i).count) << "group " << i;
+      EXPECT_EQ(fight.group(i).hp, with_walker.group(i).hp) << "group " << i;
+    }
+  }
+}
+
+// ... and where an enemy arrives in the region the group is leaving, the window counts again:
+// the leaving group takes fire until it is over, as when every window's end is a step.
+TEST(ForwardModel, AnEnemyArrivingWhileAGroupLeavesStillCatchesItInItsWindow) {
+  GameState result[2];
+  for (bool skip : {true, false}) {
+    ModelParams p;
+    p.skip_quiet_exits = skip;
+    ModelFixture f(p);
+    GameState s;
+    s.set_frame(1000);
+    f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+    f.add(s, Player::kMax, "Terran_Marine", 8, 1);
+    f.add(s, Player::kMin, "Zerg_Hydralisk", 10, 2);
+    Group& coming = s.group(2);
+    coming.order = Order::kMove;  // under way from region 2 to region 1, arriving at 1,010
+    coming.target = 1;
+    coming.start = 900;
+    coming.end = 1010;
+    f.fm->normalize_root(s);
+    ASSERT_EQ(s.size(), 3);
+    GroupAction leave{1, {Order::kMove, 0}};  // exposed in region 1 until 1,048
+    f.fm->apply(s, Player::kMax, {&leave, 1});
+    f.fm->advance(s, 2000);
+    ASSERT_EQ(s.frame(), 1010);  // the Hydralisks arrive: their decision
+    ASSERT_EQ(f.fm->to_move(s), Player::kMin);
+    GroupAction fire{2, {Order::kAttack, 1}};
+    f.fm->apply(s, Player::kMin, {&fire, 1});
+    for (int step = 0; step < 16 && s.size() == 3 && s.group(1).region == 1 && s.frame() < 2000; ++step) {
+      f.fm->advance(s, 2000);
+      if (const Player mover = f.fm->to_move(s); mover == Player::kMin) {
+        GroupAction hold{2, {Order::kIdle, s.group(2).region}};
+        f.fm->apply(s, mover, {&hold, 1});
+      } else if (mover == Player::kMax) {
+        break;
+      }
+    }
+    result[skip ? 0 : 1] = s;
+  }
+  // The Marines were hit between 1,010 and 1,048, and only then: the same state either way.
+  ASSERT_EQ(result[0].size(), result[1].size());
+  const Group& hit = result[0].group(1);
+  EXPECT_TRUE(hit.count < 8 || hit.hp < ModelFixture().fm->make_group(Player::kMax, hit.type, 1, 0).hp);
+  for (int i = 0; i < result[0].size(); ++i) EXPECT_EQ(result[0].group(i), result[1].group(i)) << "group " << i;
+  EXPECT_EQ(result[0].frame(), result[1].frame());
+}
+
 TEST(ForwardModel, SettleFightsPlaysFightsUnderWayToTheirEndAndLeavesTheRest) {
   ModelFixture f;
   GameState s;

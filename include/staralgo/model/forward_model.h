@@ -62,6 +62,15 @@ struct ModelParams {
   /// same states and values, fewer fight simulations. false: simulate every fight (the
   /// baseline the memo is tested and measured against).
   bool memo_fights = true;
+  /// A group that leaves a region stays exposed there for `disengage_frames`; the end of that
+  /// window is a step boundary of advance() only where the other side has a group in that
+  /// region. Where it has none, the window's end changes nothing (no one can shoot the group or
+  /// be shot by it there), so no step stops at it — about a third of a playout's steps. If an
+  /// enemy arrives during the window, the steps after its arrival stop at the window's end
+  /// again. The fights elsewhere are then advanced in fewer, longer steps (the same fight up to
+  /// the rounding of counts between steps). false: every window's end is a step (the baseline
+  /// it is measured against).
+  bool skip_quiet_exits = true;
   /// Throws InvalidArgument naming the bad field.
   void validate() const;
 };
