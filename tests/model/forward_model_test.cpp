@@ -195,6 +195,7 @@ TEST(ForwardModel, AGroupLeavingAnEmptyRegionDoesNotCutAFightElsewhere) {
 // the leaving group takes fire until it is over, as when every window's end is a step.
 TEST(ForwardModel, AnEnemyArrivingWhileAGroupLeavesStillCatchesItInItsWindow) {
   GameState result[2];
+  HitPoints full_hp = 0;
   for (bool skip : {true, false}) {
     ModelParams p;
     p.skip_quiet_exits = skip;
@@ -211,6 +212,7 @@ TEST(ForwardModel, AnEnemyArrivingWhileAGroupLeavesStillCatchesItInItsWindow) {
     coming.end = 1010;
     f.fm->normalize_root(s);
     ASSERT_EQ(s.size(), 3);
+    full_hp = s.group(1).hp;
     GroupAction leave{1, {Order::kMove, 0}};  // exposed in region 1 until 1,048
     f.fm->apply(s, Player::kMax, {&leave, 1});
     f.fm->advance(s, 2000);
@@ -229,10 +231,11 @@ TEST(ForwardModel, AnEnemyArrivingWhileAGroupLeavesStillCatchesItInItsWindow) {
     }
     result[skip ? 0 : 1] = s;
   }
-  // The Marines were hit between 1,010 and 1,048, and only then: the same state either way.
+  // The Marines were hit in their window, and the state is the one a step at every window's
+  // end gives.
   ASSERT_EQ(result[0].size(), result[1].size());
   const Group& hit = result[0].group(1);
-  EXPECT_TRUE(hit.count < 8 || hit.hp < ModelFixture().fm->make_group(Player::kMax, hit.type, 1, 0).hp);
+  EXPECT_TRUE(hit.count < 8 || hit.hp < full_hp);
   for (int i = 0; i < result[0].size(); ++i) EXPECT_EQ(result[0].group(i), result[1].group(i)) << "group " << i;
   EXPECT_EQ(result[0].frame(), result[1].frame());
 }
