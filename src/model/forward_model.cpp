@@ -12,9 +12,16 @@
 namespace staralgo::model {
 
 void ModelParams::validate() const {
-  if (idle_frames < 1) throw InvalidArgument(fmt::format("ModelParams.idle_frames = {} must be >= 1", idle_frames));
-  if (disengage_frames < 0) throw InvalidArgument(fmt::format("ModelParams.disengage_frames = {} must be >= 0", disengage_frames));
-  if (max_attack_frames < 1) throw InvalidArgument(fmt::format("ModelParams.max_attack_frames = {} must be >= 1", max_attack_frames));
+  // The model adds these to frames of a game: an upper bound keeps every sum far from Frame's
+  // range (a day of game time is 2,073,600 frames).
+  static constexpr Frame kMaxRuleFrames = 24 * 60 * 60 * 24;
+  auto check = [](const char* name, Frame v, Frame lo) {
+    if (v < lo || v > kMaxRuleFrames)
+      throw InvalidArgument(fmt::format("ModelParams.{} = {} must be in [{}, {}] frames", name, v, lo, kMaxRuleFrames));
+  };
+  check("idle_frames", idle_frames, 1);
+  check("disengage_frames", disengage_frames, 0);
+  check("max_attack_frames", max_attack_frames, 1);
   combat_params.validate();
 }
 
@@ -469,7 +476,9 @@ STARALGO_NOINLINE std::uint8_t* region_marks() noexcept {
 }  // namespace
 
 void ForwardModel::advance(GameState& s, Frame limit) const noexcept {
-  RegionId regions[kMaxGroups];
+  // A step's regions, then those whose fights may have changed: a group can add two to the
+  // second list (the region it leaves and the one it reaches), so it holds two per group.
+  RegionId regions[2 * kMaxGroups];
   CombatInput in;  // built once per call (not zeroed), refilled per fight
   // Each step marks, per region, the players present — a direct map from region to a byte, not
   // a search per group — and lists the groups of the contested regions (both players present,

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include "model_fixture.h"
 #include "staralgo/model/bias_policy.h"
@@ -238,6 +241,52 @@ TEST(ForwardModel, AnEnemyArrivingWhileAGroupLeavesStillCatchesItInItsWindow) {
   EXPECT_TRUE(hit.count < 8 || hit.hp < full_hp);
   for (int i = 0; i < result[0].size(); ++i) EXPECT_EQ(result[0].group(i), result[1].group(i)) << "group " << i;
   EXPECT_EQ(result[0].frame(), result[1].frame());
+}
+
+// A step whose end is both the end of many exposure windows and many arrivals lists two
+// regions a group (the one it leaves, the one it reaches) among those whose fights may have
+// changed: 66 groups on a line of 132 regions, each walking from region 2k to 2k + 1 in exactly
+// the exposure window's length, so one step lists 132 regions, more than there are groups.
+// (Under AddressSanitizer a list sized by the groups overflows here.)
+TEST(ForwardModel, AStepWhereEveryGroupLeavesAndArrivesListsEveryRegion) {
+  const RegionGraph line = test::line_graph(132);
+  const UnitCatalog& catalog = UnitCatalog::standard();
+  const UnitTypeId marine = catalog.by_name("Terran_Marine").id;
+  const ForwardModel probe(catalog, line);
+  const Frame walk = probe.travel_frames(probe.make_group(Player::kMax, marine, 1, 0), 1);
+  ASSERT_GT(walk, 0);
+  ModelParams p;
+  p.disengage_frames = walk;
+  const ForwardModel fm(catalog, line, {}, p);
+  GameState s;
+  std::vector<GroupAction> walks;
+  for (int k = 0; k < 66; ++k) {
+    s.add(fm.make_group(Player::kMax, marine, 1, static_cast<RegionId>(2 * k)));
+    walks.push_back({static_cast<std::int16_t>(k), {Order::kMove, static_cast<RegionId>(2 * k + 1)}});
+  }
+  s.add(fm.make_group(Player::kMin, catalog.by_name("Zerg_Hatchery").id, 1, 131));
+  fm.apply(s, Player::kMax, walks);
+  ASSERT_EQ(s.group(0).end, walk);
+  fm.advance(s);
+  EXPECT_EQ(s.frame(), walk);
+  for (int k = 0; k < 66; ++k) {
+    EXPECT_EQ(s.group(k).region, 2 * k + 1) << "group " << k;
+    EXPECT_EQ(s.group(k).order, Order::kIdle) << "group " << k;
+  }
+}
+
+TEST(ModelParams, FrameLengthsOutsideAGameAreRejected) {
+  const RegionGraph line = test::line_graph(2);
+  for (int field = 0; field < 3; ++field) {
+    ModelParams p;
+    (field == 0 ? p.idle_frames : field == 1 ? p.disengage_frames : p.max_attack_frames) = std::numeric_limits<Frame>::max();
+    try {
+      ForwardModel fm(UnitCatalog::standard(), line, {}, p);
+      ADD_FAILURE() << "field " << field << " accepted";
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("ModelParams."), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ForwardModel, SettleFightsPlaysFightsUnderWayToTheirEndAndLeavesTheRest) {
