@@ -29,6 +29,7 @@ staralgo_test(model_tests
   SOURCES model/catalog_test.cpp model/damage_test.cpp model/combat_scenarios_test.cpp
           model/region_graph_test.cpp model/forward_model_test.cpp model/fidelity_test.cpp
           model/action_test.cpp model/squad_scripts_test.cpp model/fight_memo_test.cpp
+          model/full_state_test.cpp
   LIBS staralgo::model)
 staralgo_test(mapping_tests SOURCES mapping/map_analyzer_test.cpp LIBS staralgo::mapping)
 staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/naive_mc_test.cpp search/negamax_toy_test.cpp search/search_steps_test.cpp LIBS staralgo::search staralgo::sched LABEL "unit;parallel")
