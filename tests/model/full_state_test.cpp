@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <iterator>
 
+#include "model_fixture.h"
 #include "staralgo/core/rng.h"
 #include "staralgo/model/action_generator.h"
 #include "staralgo/model/bias_policy.h"
@@ -95,24 +96,23 @@ TEST_F(FullStates, ScriptPlayoutsKeepTheStateSane) {
     SquadChoices buf;
     Rng rng(static_cast<std::uint64_t>(seed), 1);
     const Frame limit = s.frame() + 1440;
-    int decisions = 0, guard = 0;
-    for (; guard < 20000 && s.frame() < limit; ++guard) {
-      const Player p = game.to_move(s);
-      if (p == Player::kNone) {
-        if (game.terminal(s)) break;
-        game.advance(s, limit);
-        continue;
-      }
+    long checked = 0;
+    const long decisions = test::play_until(fm, s, limit, 20000, [&](Player p) {
       game.playout_step(s, p, buf, rng);
-      ++decisions;
-      if (decisions % 16 == 0) expect_sane(s, root, "scripts", seed);
-    }
-    EXPECT_LT(guard, 20000) << "seed " << seed;
-    EXPECT_GT(decisions, 64) << "seed " << seed;  // every squad of both sides decides at least once
-    expect_sane(s, root, "scripts", seed);
+      if (++checked % 16 == 0) {
+        ASSERT_NO_FATAL_FAILURE(expect_sane(s, root, "scripts", seed));
+      }
+    });
+    EXPECT_TRUE(s.frame() >= limit || fm.terminal(s)) << "seed " << seed << ": the steps ran out at frame " << s.frame();
+    // Each side's groups stand in regions of their own, so every mobile group is a squad of its
+    // own, and each decides at the root before time moves on.
+    long mobile = 0;
+    for (const Group& g : root.groups()) mobile += !g.is_building();
+    EXPECT_GE(decisions, mobile) << "seed " << seed;
+    ASSERT_NO_FATAL_FAILURE(expect_sane(s, root, "scripts", seed));
     GameState settled = s;
     fm.settle_fights(settled);
-    expect_sane(settled, root, "settled", seed);
+    ASSERT_NO_FATAL_FAILURE(expect_sane(settled, root, "settled", seed));
   }
 }
 
@@ -125,14 +125,7 @@ TEST_F(FullStates, RawOrderPlayoutsKeepTheStateSane) {
     GameState s = root;
     Rng rng(static_cast<std::uint64_t>(seed), 2);
     const Frame limit = s.frame() + 1440;
-    int guard = 0;
-    for (; guard < 20000 && s.frame() < limit; ++guard) {
-      const Player p = fm.to_move(s);
-      if (p == Player::kNone) {
-        if (fm.terminal(s)) break;
-        fm.advance(s, limit);
-        continue;
-      }
+    test::play_until(fm, s, limit, 20000, [&](Player p) {
       collect_choices(fm, s, p, cs);
       ASSERT_GT(cs.n, 0);
       if (seed % 2) {
@@ -142,9 +135,9 @@ TEST_F(FullStates, RawOrderPlayoutsKeepTheStateSane) {
         sample_uniform(cs, rng, j);
       }
       apply_joint(fm, s, cs, j);
-      expect_sane(s, root, "orders", seed);
-    }
-    EXPECT_LT(guard, 20000) << "seed " << seed;
+      ASSERT_NO_FATAL_FAILURE(expect_sane(s, root, "orders", seed));
+    });
+    EXPECT_TRUE(s.frame() >= limit || fm.terminal(s)) << "seed " << seed << ": the steps ran out at frame " << s.frame();
   }
 }
 

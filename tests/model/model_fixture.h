@@ -9,6 +9,25 @@
 
 namespace staralgo::test {
 
+/// Plays `s` on towards `limit` in at most `max_steps` steps (an advance or a decision each):
+/// time moves on while no one may act, and `decide(p)` gives the player to move its orders.
+/// Returns the decisions made; afterwards `s` is at `limit`, or over, or the steps ran out.
+template <class Decide>
+long play_until(const model::ForwardModel& fm, model::GameState& s, Frame limit, int max_steps, Decide&& decide) {
+  long decisions = 0;
+  for (int step = 0; step < max_steps && s.frame() < limit; ++step) {
+    const Player p = fm.to_move(s);
+    if (p == Player::kNone) {
+      if (fm.terminal(s)) break;
+      fm.advance(s, limit);
+      continue;
+    }
+    decide(p);
+    ++decisions;
+  }
+  return decisions;
+}
+
 struct ModelFixture {
   model::RegionGraph graph = grid_graph();
   std::unique_ptr<model::ForwardModel> fm;

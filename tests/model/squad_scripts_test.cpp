@@ -299,17 +299,7 @@ long playout_decisions(const ModelFixture& f, const PortfolioGame& game) {
     game.infer_scripts(s, Player::kMin);
     SquadChoices buf;
     Rng rng(seed, 0);
-    const Frame limit = s.frame() + 1440;
-    for (int guard = 0; guard < 10000 && s.frame() < limit; ++guard) {
-      const Player pl = game.to_move(s);
-      if (pl == Player::kNone) {
-        if (game.terminal(s)) break;
-        game.advance(s, limit);
-        continue;
-      }
-      game.playout_step(s, pl, buf, rng);
-      ++total;
-    }
+    total += test::play_until(*f.fm, s, s.frame() + 1440, 10000, [&](Player pl) { game.playout_step(s, pl, buf, rng); });
   }
   return total;
 }
