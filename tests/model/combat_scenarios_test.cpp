@@ -78,6 +78,24 @@ TEST_P(EveryModel, LengthIsPositiveAndFinite) {
   EXPECT_LT(r.frames, 24.0f * 60);
 }
 
+// A suicide unit strikes once and is gone. An Overlord (200 points, no armour, no weapon) takes
+// a Scourge's 110 twice, so two of five dive and three are left; before, the Scourges fired
+// every second and all five survived.
+TEST_P(EveryModel, SuicideUnitsStrikeOnceAndAreConsumed) {
+  const auto r = fight("5 Zerg_Scourge", "1 Zerg_Overlord");
+  EXPECT_EQ(r.winner, Player::kMax);
+  ASSERT_EQ(r.survivors[0].size(), 1u);
+  EXPECT_EQ(r.survivors[0][0].count, 3);
+  EXPECT_TRUE(r.survivors[1].empty());
+  // Two Battlecruisers (500 points, armour 3) need ten; four Scourges only wound one.
+  const auto few = fight("4 Zerg_Scourge", "2 Terran_Battlecruiser");
+  EXPECT_EQ(few.winner, Player::kMin);
+  EXPECT_TRUE(few.survivors[0].empty());
+  int bcs = 0;
+  for (const auto& e : few.survivors[1]) bcs += e.count;
+  EXPECT_EQ(bcs, 2);
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, EveryModel,
                          ::testing::Values(CombatModelKind::kSustained, CombatModelKind::kDecreased, CombatModelKind::kLanchester),
                          [](const auto& p) { return std::string(to_string(p.param)); });
@@ -123,6 +141,21 @@ TEST(FirstVolley, AOneShotKillHappensAtFrameZero) {
   const FightOutcome without = simulate_fight(cat(), tank, ling, o);
   EXPECT_EQ(without.winner, Player::kMax);
   EXPECT_NEAR(without.frames, 75.0f, 1.0f);
+}
+
+// Decreased DPF strikes with suicide units when their approach is served: six Mutalisks (range
+// 96) shoot at Scourges (range 3) closing in, so fewer than all six Scourges strike, each pair
+// that does kills one Mutalisk (110 + 110 of 120), and no Scourge is left.
+TEST(SuicideUnits, ScourgesClosingInOnMutalisksAreShotOnTheWay) {
+  const FightOutcome r = simulate_fight(cat(), parse_army(cat(), "6 Zerg_Scourge"), parse_army(cat(), "6 Zerg_Mutalisk"), {});
+  EXPECT_EQ(r.winner, Player::kMin);
+  EXPECT_TRUE(r.survivors[0].empty());
+  int mutas = 0;
+  for (const auto& e : r.survivors[1]) mutas += e.count;
+  EXPECT_GE(mutas, 4);  // at most two pairs struck
+  EXPECT_LT(mutas, 6);  // and at least one did
+  EXPECT_GT(r.frames, 0.0f);
+  EXPECT_LT(r.frames, 30.0f);  // the approach, (96 - 3) / 6.67 frames, then the strike
 }
 
 // A unit fights as the type it is named: a Siege Tank in Tank Mode fires its tank cannon in a

@@ -764,6 +764,20 @@ TEST(SteppedFights, TheFirstVolleyIsFiredOncePerFight) {
   }
 }
 
+// Suicide units strike once whatever the steps: twelve Scourges against six Mutalisks end the
+// same in one-frame steps as at once (units struck by a Scourge die with it in the same step).
+TEST(SteppedFights, SuicideUnitsStrikeOnceHoweverTheFightIsCut) {
+  ModelFixture f;
+  const GameState s = standing_fight(f, "Zerg_Scourge", 12, "Zerg_Mutalisk", 6);
+  GameState once = s, stepped = s;
+  f.fm->advance(once, s.frame() + 200);
+  for (int k = 0; k < 200 && !f.fm->terminal(stepped); ++k) f.fm->advance(stepped, stepped.frame() + 1);
+  EXPECT_EQ(once.unit_count(Player::kMax), 0);  // every Scourge struck or was shot down
+  EXPECT_EQ(stepped.unit_count(Player::kMax), 0);
+  EXPECT_LT(once.unit_count(Player::kMin), 6);
+  EXPECT_NEAR(stepped.unit_count(Player::kMin), once.unit_count(Player::kMin), 1);
+}
+
 TEST(SteppedFights, TenZealotsBeatSixDragoonsInOneFrameSteps) {
   ModelFixture f;
   GameState s = standing_fight(f, "Protoss_Zealot", 10, "Protoss_Dragoon", 6);

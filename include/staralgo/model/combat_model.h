@@ -77,6 +77,9 @@ struct Combatant {
   /// Its first attack of the fight is still to come: a unit in range fires at once, then every
   /// cooldown (Decreased DPF fires it as one volley when the group starts firing).
   bool volley = true;
+  /// Each unit's attack consumes it (Scourge, Infested Terran; `UnitType::is_suicide`, filled
+  /// by prepare): it strikes once, with as many units as its target needs, and is gone.
+  bool suicide = false;
 };
 
 /// Both sides of one fight. Side index = index_of(Player).

@@ -19,6 +19,16 @@ float hurtable_pool(const CombatInput& in, int s, int air) noexcept;
 /// only those side `by` can hurt. Whole units die; a remainder lowers the group's average.
 /// Returns the damage not absorbed.
 float allocate_damage(CombatInput& in, int s, float damage, int air) noexcept;
+/// True when a living, fighting suicide group (Scourge, Infested Terran) is in the fight.
+bool has_suicide(const CombatInput& in) noexcept;
+/// One attack of one unit of suicide group `a` (side s) against `t`: its effective damage per
+/// frame times its cooldown, so the overkill granularity of the DamageTable holds (a Scourge's
+/// 110 cannot kill two 25-point Scourges). 0 if it cannot hurt `t`.
+float suicide_attack(const CombatInput& in, int s, const Combatant& a, const Combatant& t) noexcept;
+/// The closed-form models' rule for suicide groups: before the rates are read, each strikes the
+/// enemy groups in target order, as many units as each target's pool needs, until it or they
+/// are spent; spent units are gone. (Decreased DPF strikes them as they arrive instead.)
+void spend_suicide_attacks(CombatInput& in) noexcept;
 /// Winner from what is left: the side with living units when the other has none it can lose.
 CombatResult finish(const CombatInput& in, float frames, bool finished) noexcept;
 bool is_flyer(const CombatInput& in, const Combatant& c) noexcept;

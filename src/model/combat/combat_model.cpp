@@ -123,6 +123,7 @@ void CombatModel::prepare(CombatInput& in) const noexcept {
       Combatant& c = in.side[s][j];
       const UnitType& t = cat.type(c.type);
       c.passive = t.is_building && !t.can_attack;
+      c.suicide = t.is_suicide;
       float best_dpf = 0, own_range = 0, enemy_range = 0;
       for (int k = 0; k < in.n[o]; ++k) {
         const Combatant& e = in.side[o][k];
@@ -225,6 +226,46 @@ float allocate_damage(CombatInput& in, int s, float damage, int air) noexcept {
     damage = 0;
   }
   return damage;
+}
+
+bool has_suicide(const CombatInput& in) noexcept {
+  for (int s = 0; s < 2; ++s)
+    for (int i = 0; i < in.n[s]; ++i)
+      if (in.side[s][i].suicide && in.side[s][i].count > 0 && in.side[s][i].shoots) return true;
+  return false;
+}
+
+float suicide_attack(const CombatInput& in, int s, const Combatant& a, const Combatant& t) noexcept {
+  const Weapon* w = in.table->weapon(a.type, t.type);
+  return dpf_of(in, s, a, t) * static_cast<float>(w ? std::max(1, w->cooldown_frames) : 1);
+}
+
+void spend_suicide_attacks(CombatInput& in) noexcept {
+  for (int s = 0; s < 2; ++s) {
+    const int o = 1 - s;
+    for (int i = 0; i < in.n[s]; ++i) {
+      Combatant& a = in.side[s][i];
+      if (!a.suicide || !a.shoots) continue;
+      for (int j = 0; j < in.n[o] && a.count > 0; ++j) {
+        Combatant& t = in.side[o][j];
+        if (t.count <= 0 || t.hp <= 0) continue;
+        const float per = suicide_attack(in, s, a, t);
+        if (per <= 0) continue;
+        const float pool = t.count * t.hp;
+        const float used = std::min(a.count, std::max(1.0f, std::ceil(pool / per - 1e-4f)));
+        a.count -= used;
+        const float dealt = used * per;
+        const float whole = std::floor(dealt / t.hp + 1e-4f);
+        if (whole >= t.count) {
+          t.count = 0;
+          continue;
+        }
+        t.count -= whole;
+        t.hp -= (dealt - whole * t.hp) / t.count;  // the rest wounds the next unit, as an average
+        t.hp = std::max(t.hp, 1.0f / 256.0f);
+      }
+    }
+  }
 }
 
 CombatResult finish(const CombatInput& in, float frames, bool finished) noexcept {

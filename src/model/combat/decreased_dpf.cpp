@@ -3,6 +3,9 @@
 // group's front unit; the next event is the earliest unit death (or a group starting to fire
 // after closing the range gap); after each death the rates are recomputed.
 //
+// Suicide groups (Scourge, Infested Terran) strike once when their approach is served, as many
+// units as the target needs, and are consumed.
+//
 // Short-range groups (melee, Firebats) lose the walk to their next victim after each kill, as
 // a duty cycle in their rate (CombatParams::retarget_range_px), and a group's wound carries from
 // one call to the next (concentrate_wounds).
@@ -130,6 +133,21 @@ class DecreasedDpf final : public CombatModel {
           }
           anyone_can_fire = true;
           const float mult = splash_multiplier(in, a, in.side[o][target]);
+          if (a.suicide) {
+            // Each unit strikes once and is consumed: as many dive as the target still needs
+            // after the strikes already on their way; the rest strike the next target once
+            // these have landed (the pass after this one).
+            const Combatant& t = in.side[o][target];
+            const float per = detail::suicide_attack(in, s, a, t) * mult;
+            const float left = t.count * t.hp - t.front_damage - volley[o][target];
+            if (left > 0 && per > 0) {
+              const float used = std::min(a.count, std::max(1.0f, std::ceil(left / per - 1e-4f)));
+              volley[o][target] += used * per;
+              a.count -= used;
+              any_volley = true;
+            }
+            continue;  // no damage rate: a suicide unit has one attack
+          }
           if (a.volley && params_.first_volley) {
             // The first attack lands now, whole: a unit in range fires at once.
             const Weapon* w = in.table->weapon(a.type, in.side[o][target].type);

@@ -144,12 +144,22 @@ class Lanchester final : public CombatModel {
   }
 
   float predict_length(const CombatInput& in) const noexcept override {
+    if (detail::has_suicide(in)) {
+      CombatInput spent = in;
+      detail::spend_suicide_attacks(spent);
+      return length_of(spent);
+    }
+    return length_of(in);
+  }
+
+  float length_of(const CombatInput& in) const noexcept {
     const Solution s = solve(in);
     if (s.winner < 0) return std::numeric_limits<float>::infinity();
     return std::min(s.length, static_cast<float>(params_.max_frames));
   }
 
   CombatResult simulate(CombatInput& in, float frames) const noexcept override {
+    detail::spend_suicide_attacks(in);  // one strike each, at once: this model has no approach
     const Solution s = solve(in);
     if (s.winner < 0) return detail::finish(in, 0, true);
     const float limit = frames > 0 ? frames : static_cast<float>(params_.max_frames);

@@ -67,11 +67,21 @@ class SustainedDpf final : public CombatModel {
   CombatModelKind kind() const noexcept override { return CombatModelKind::kSustained; }
 
   float predict_length(const CombatInput& in) const noexcept override {
+    if (detail::has_suicide(in)) {
+      CombatInput spent = in;
+      detail::spend_suicide_attacks(spent);
+      return length_of(spent);
+    }
+    return length_of(in);
+  }
+
+  float length_of(const CombatInput& in) const noexcept {
     const float l = std::min(side_rates(in, 0).time, side_rates(in, 1).time);
     return std::isfinite(l) ? std::min(l, static_cast<float>(params_.max_frames)) : l;
   }
 
   CombatResult simulate(CombatInput& in, float frames) const noexcept override {
+    detail::spend_suicide_attacks(in);  // one strike each, at once: this model has no approach
     const Rates r0 = side_rates(in, 0), r1 = side_rates(in, 1);
     const float L = std::min(r0.time, r1.time);
     if (!std::isfinite(L)) return detail::finish(in, 0, true);  // nobody can hurt anybody
