@@ -67,6 +67,15 @@ struct Settings {
   /// Off: against Negamax 0.597 over 500 games against 0.590 without (docs/results.md), not
   /// worth the budget it spends on calls that would otherwise cost nothing.
   bool ponder = false;
+  /// Unset: over scripts, a tree is reused for at most 12 frames after it was built (unbounded
+  /// with ponder, whose trees are for a later call); over orders the engine's (no bound).
+  /// Reused across calls, the matched node's subtree keeps statistics gathered on predicted
+  /// states that the world has since moved away from, and a longer search carries more of
+  /// them: with the bound (12 frames: repeated calls on one observation and async slices keep
+  /// their tree, calls a decision apart start afresh) 20 ms against 5 ms scored 0.626 and
+  /// 0.561 on seeds 7 and 53 (0.593 over 396) against 0.543 and 0.510 without, and the two
+  /// searches met at 5 ms 74 / 74 / 50 (docs/results.md, 2026-12-24, eleventh session).
+  std::optional<Frame> reuse_age;
 };
 
 const ParamSchema<Settings>& schema() {
@@ -132,8 +141,8 @@ const ParamSchema<Settings>& schema() {
     t.flag("crn", "common random numbers: the k-th playouts below siblings draw the same numbers",
            [](Settings& x) -> auto& { return x.engine.common_random; });
     t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
-    t.number("reuse_age", 0, 86400, "tree reuse: frames after a tree was built that it may still be reused (0: no bound)",
-             [](Settings& x) -> auto& { return x.engine.reuse_max_age; });
+    t.number("reuse_age", 0, 86400, "tree reuse: frames after a tree was built that it may still be reused (0: no bound; auto: 12 over scripts, none with ponder or over orders)",
+             [](Settings& x) -> auto& { return x.reuse_age; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     t.number("line_visits", 1, 1000000, "scripts: visits a later squad's node needs for the squad to take the line's move (else it keeps its script)",
              [](Settings& x) -> auto& { return x.line_visits; });
@@ -368,6 +377,7 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
   p.horizon_frames = st.horizon.value_or(scripts ? Frame{720} : p.horizon_frames);
   p.minimax_weight = st.minimax.value_or(scripts ? 0.5 : p.minimax_weight);
   p.minimax_min_only = st.minimax_min_only.value_or(scripts ? true : p.minimax_min_only);
+  p.reuse_max_age = st.reuse_age.value_or(scripts && !st.ponder ? Frame{12} : p.reuse_max_age);
   if (scripts && st.naive_root) {
     search::NaiveMcParams np = st.naive;
     np.horizon_frames = p.horizon_frames;

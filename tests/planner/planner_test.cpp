@@ -610,6 +610,24 @@ TEST(PlannerPonder, SearchesAheadWhileEverySquadIsUnderWayAndTheNextCallReusesIt
   }
 }
 
+// Over scripts a tree is reused for one observation (a repeated call, async slices), not from
+// one decision to the next: a call 24 frames later starts a fresh tree unless `reuse_age=0`
+// lifts the bound (docs/algorithms.md, tree reuse).
+TEST(PlannerTreeReuse, ATreeServesOneObservationNotTheNextDecision) {
+  for (const bool unbounded : {false, true}) {
+    Planner planner(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = unbounded ? "mctscd:reuse_age=0" : "mctscd"; }));
+    Snapshot s = skirmish();
+    const Plan first = planner.plan(s, SearchBudget::capped(200));
+    EXPECT_EQ(first.stats.reused_nodes, 0u);
+    const Plan again = planner.plan(s, SearchBudget::capped(200));
+    EXPECT_GT(again.stats.reused_nodes, 0u) << "unbounded " << unbounded;
+    s.frame += 24;  // the same units a decision later
+    const Plan later = planner.plan(s, SearchBudget::capped(200));
+    if (unbounded) EXPECT_GT(later.stats.reused_nodes, 0u);
+    else EXPECT_EQ(later.stats.reused_nodes, 0u);
+  }
+}
+
 TEST(PlannerOrders, BadOrdersAreNamedErrors) {
   Planner planner(test::grid_graph());
   Snapshot s = skirmish();
