@@ -29,6 +29,15 @@ float suicide_attack(const CombatInput& in, int s, const Combatant& a, const Com
 /// enemy groups in target order, as many units as each target's pool needs, until it or they
 /// are spent; spent units are gone. (Decreased DPF strikes them as they arrive instead.)
 void spend_suicide_attacks(CombatInput& in) noexcept;
+/// `length_of(in)` for a closed-form model, read after the suicide groups have struck (on a copy:
+/// predict_length leaves its input alone).
+template <class LengthOf>
+float length_after_suicides(const CombatInput& in, LengthOf length_of) noexcept {
+  if (!has_suicide(in)) return length_of(in);
+  CombatInput spent = in;
+  spend_suicide_attacks(spent);
+  return length_of(spent);
+}
 /// Winner from what is left: the side with living units when the other has none it can lose.
 CombatResult finish(const CombatInput& in, float frames, bool finished) noexcept;
 bool is_flyer(const CombatInput& in, const Combatant& c) noexcept;

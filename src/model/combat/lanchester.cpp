@@ -144,12 +144,7 @@ class Lanchester final : public CombatModel {
   }
 
   float predict_length(const CombatInput& in) const noexcept override {
-    if (detail::has_suicide(in)) {
-      CombatInput spent = in;
-      detail::spend_suicide_attacks(spent);
-      return length_of(spent);
-    }
-    return length_of(in);
+    return detail::length_after_suicides(in, [this](const CombatInput& x) { return length_of(x); });
   }
 
   float length_of(const CombatInput& in) const noexcept {

@@ -67,12 +67,7 @@ class SustainedDpf final : public CombatModel {
   CombatModelKind kind() const noexcept override { return CombatModelKind::kSustained; }
 
   float predict_length(const CombatInput& in) const noexcept override {
-    if (detail::has_suicide(in)) {
-      CombatInput spent = in;
-      detail::spend_suicide_attacks(spent);
-      return length_of(spent);
-    }
-    return length_of(in);
+    return detail::length_after_suicides(in, [this](const CombatInput& x) { return length_of(x); });
   }
 
   float length_of(const CombatInput& in) const noexcept {
