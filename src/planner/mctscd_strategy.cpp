@@ -72,8 +72,8 @@ struct Settings {
   /// Reused across calls, the matched node's subtree keeps statistics gathered on predicted
   /// states that the world has since moved away from, and a longer search carries more of
   /// them: with the bound (12 frames: repeated calls on one observation and async slices keep
-  /// their tree, calls a decision apart start afresh) 20 ms against 5 ms scored 0.626 and
-  /// 0.561 on seeds 7 and 53 (0.593 over 396) against 0.543 and 0.510 without, and the two
+  /// their tree, calls a decision apart start afresh) 20 ms against 5 ms scored 0.579 over
+  /// 594 games on all 33 mirrors (seeds 7, 53, 47) against 0.542 without, and the two
   /// searches met at 5 ms 74 / 74 / 50 (docs/results.md, 2026-12-24, eleventh session).
   std::optional<Frame> reuse_age;
 };

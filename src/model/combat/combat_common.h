@@ -1,6 +1,8 @@
 // Helpers shared by the three combat models (internal).
 #pragma once
 
+#include <algorithm>
+
 #include "staralgo/model/combat_model.h"
 
 namespace staralgo::model::detail {
@@ -21,10 +23,13 @@ float hurtable_pool(const CombatInput& in, int s, int air) noexcept;
 float allocate_damage(CombatInput& in, int s, float damage, int air) noexcept;
 /// True when a living, fighting suicide group (Scourge, Infested Terran) is in the fight.
 bool has_suicide(const CombatInput& in) noexcept;
-/// One attack of one unit of suicide group `a` (side s) against `t`: its effective damage per
-/// frame times its cooldown, so the overkill granularity of the DamageTable holds (a Scourge's
-/// 110 cannot kill two 25-point Scourges). 0 if it cannot hurt `t`.
-float suicide_attack(const CombatInput& in, int s, const Combatant& a, const Combatant& t) noexcept;
+/// Frames between two attacks of `a` on `t` (at least 1). A unit's damage per frame times this
+/// is one attack's damage with the DamageTable's overkill granularity kept (a Scourge's 110
+/// cannot kill two 25-point Scourges): the first volley and the suicide strikes use it.
+inline float cooldown_of(const CombatInput& in, const Combatant& a, const Combatant& t) noexcept {
+  const Weapon* w = in.table->weapon(a.type, t.type);
+  return static_cast<float>(w ? std::max(1, w->cooldown_frames) : 1);
+}
 /// The closed-form models' rule for suicide groups: before the rates are read, each strikes the
 /// enemy groups in target order, as many units as each target's pool needs, until it or they
 /// are spent; spent units are gone. (Decreased DPF strikes them as they arrive instead.)

@@ -235,11 +235,6 @@ bool has_suicide(const CombatInput& in) noexcept {
   return false;
 }
 
-float suicide_attack(const CombatInput& in, int s, const Combatant& a, const Combatant& t) noexcept {
-  const Weapon* w = in.table->weapon(a.type, t.type);
-  return dpf_of(in, s, a, t) * static_cast<float>(w ? std::max(1, w->cooldown_frames) : 1);
-}
-
 void spend_suicide_attacks(CombatInput& in) noexcept {
   for (int s = 0; s < 2; ++s) {
     const int o = 1 - s;
@@ -249,7 +244,7 @@ void spend_suicide_attacks(CombatInput& in) noexcept {
       for (int j = 0; j < in.n[o] && a.count > 0; ++j) {
         Combatant& t = in.side[o][j];
         if (t.count <= 0 || t.hp <= 0) continue;
-        const float per = suicide_attack(in, s, a, t);
+        const float per = dpf_of(in, s, a, t) * cooldown_of(in, a, t);  // one strike
         if (per <= 0) continue;
         const float pool = t.count * t.hp;
         const float used = std::min(a.count, std::max(1.0f, std::ceil(pool / per - 1e-4f)));
@@ -261,8 +256,7 @@ void spend_suicide_attacks(CombatInput& in) noexcept {
           continue;
         }
         t.count -= whole;
-        t.hp -= (dealt - whole * t.hp) / t.count;  // the rest wounds the next unit, as an average
-        t.hp = std::max(t.hp, 1.0f / 256.0f);
+        t.hp -= std::max(0.0f, dealt - whole * t.hp) / t.count;  // the rest wounds the next unit, as an average
       }
     }
   }

@@ -58,8 +58,7 @@ class DecreasedDpf final : public CombatModel {
     // the group strikes other victims and walks only after its own kills. Two Ultralisks kill a
     // Marine with one blow each; a third and fourth strike the next Marine instead of walking
     // with them. (The effective rate is pool / (attacks x cooldown), so the attacks are exact.)
-    const Weapon* w = in.table->weapon(a.type, victim.type);
-    const float cooldown = static_cast<float>(w ? std::max(1, w->cooldown_frames) : 1);
+    const float cooldown = detail::cooldown_of(in, a, victim);
     // unit_dpf > 0: rate > 0 comes from it.
     const float attacks = std::max(1.0f, std::round(pool / (unit_dpf * cooldown)));
     const float ring = std::min(params_.retarget_ring, attacks);
@@ -138,7 +137,7 @@ class DecreasedDpf final : public CombatModel {
             // after the strikes already on their way; the rest strike the next target once
             // these have landed (the pass after this one).
             const Combatant& t = in.side[o][target];
-            const float per = detail::suicide_attack(in, s, a, t) * mult;
+            const float per = d * mult * detail::cooldown_of(in, a, t);  // one strike
             const float left = t.count * t.hp - t.front_damage - volley[o][target];
             if (left > 0 && per > 0) {
               const float used = std::min(a.count, std::max(1.0f, std::ceil(left / per - 1e-4f)));
@@ -150,8 +149,7 @@ class DecreasedDpf final : public CombatModel {
           }
           if (a.volley && params_.first_volley) {
             // The first attack lands now, whole: a unit in range fires at once.
-            const Weapon* w = in.table->weapon(a.type, in.side[o][target].type);
-            volley[o][target] += a.count * d * mult * static_cast<float>(w ? std::max(1, w->cooldown_frames) : 1);
+            volley[o][target] += a.count * d * mult * detail::cooldown_of(in, a, in.side[o][target]);
             a.volley = false;
             any_volley = true;
           }
