@@ -86,7 +86,7 @@ int run_plan(const PlanOptions& o) {
     j["groups"] = plan.groups;
     j["ignored_units"] = plan.ignored_units;
     j["stats"] = {{"iterations", st.iterations}, {"playouts", st.playouts}, {"nodes", st.nodes},
-                  {"max_depth", st.max_depth},   {"depth", st.max_depth},     {"tt_hits", st.tt_hits},
+                  {"max_depth", st.max_depth},   {"depth", st.max_depth},     {"horizon_frames", st.horizon_frames}, {"tt_hits", st.tt_hits},
                   {"reused_nodes", st.reused_nodes}, {"arena_bytes", st.arena_bytes}, {"elapsed_us", st.elapsed_us},
                   {"threads", st.workers},       {"worker_iterations", st.worker_iterations},
                   {"memory_capped", st.memory_capped}};
@@ -117,8 +117,10 @@ int run_plan(const PlanOptions& o) {
     fmt::print("  squad {:>3} [{}]: {}\n", so.squad, squad_text(sc.sides[o.side].squads[i]), what);
   }
   fmt::print("value {:+.3f} for side {}; {} groups in the abstract state\n", plan.value, o.side, plan.groups);
-  fmt::print("stats: {} iterations, {} playouts, {} nodes, depth {}, {} tt hits, {} reused nodes, {} threads, {} us\n",
-             st.iterations, st.playouts, st.nodes, st.max_depth, st.tt_hits, st.reused_nodes, st.workers, st.elapsed_us);
+  fmt::print("stats: {} iterations, {} playouts, {} nodes, depth {}{}, {} tt hits, {} reused nodes, {} threads, {} us\n",
+             st.iterations, st.playouts, st.nodes, st.max_depth,
+             st.horizon_frames > 0 ? fmt::format(", horizon {} frames", st.horizon_frames) : std::string(), st.tt_hits,
+             st.reused_nodes, st.workers, st.elapsed_us);
   return 0;
 }
 

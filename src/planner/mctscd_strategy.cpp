@@ -138,6 +138,10 @@ const ParamSchema<Settings>& schema() {
              [](Settings& x) -> auto& { return x.engine.quiet_max_frames; });
     t.number("quiet_eps", 0, 1, "quiet extension: a value within this of the root's counts as nothing happened",
              [](Settings& x) -> auto& { return x.engine.quiet_epsilon; });
+    t.number("deepen", 0, 100000000, "horizon deepening: after this many iterations a tree whose root options are still worth the same (within quiet_eps) restarts with twice the horizon (0: off)",
+             [](Settings& x) -> auto& { return x.engine.deepen_after; });
+    t.number("deepen_max", 1, 86400, "horizon deepening: the longest horizon, frames past the root",
+             [](Settings& x) -> auto& { return x.engine.deepen_max_frames; });
     t.flag("crn", "common random numbers: the k-th playouts below siblings draw the same numbers",
            [](Settings& x) -> auto& { return x.engine.common_random; });
     t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
@@ -243,6 +247,7 @@ class PortfolioMctscdStrategy final : public Strategy {
       total.reused_nodes += r.stats.reused_nodes;
       total.arena_bytes = std::max(total.arena_bytes, r.stats.arena_bytes);
       total.max_depth = std::max(total.max_depth, r.stats.max_depth);
+      total.horizon_frames = std::max(total.horizon_frames, r.stats.horizon_frames);
       total.memory_capped |= r.stats.memory_capped;
       total.aborted_iteration |= r.stats.aborted_iteration;
       if (total.worker_iterations.size() < r.stats.worker_iterations.size()) total.worker_iterations.resize(r.stats.worker_iterations.size());

@@ -54,6 +54,7 @@ struct Mctscd<G>::Impl {
     Summary summary;
     std::uint32_t path[kMaxPath];
     std::uint64_t iterations = 0, playouts = 0;
+    Frame limit = 0;  ///< playouts and expansions stop at this frame (the root's plus its tree's horizon)
     int max_depth = 0;
     bool capped = false, aborted = false;
   };
@@ -66,6 +67,12 @@ struct Mctscd<G>::Impl {
   std::uint32_t roots[kMaxWorkers];
   int tree_workers = 0;  // workers of the trees in `roots` (0: no tree)
   Frame trees_born = 0;  // the root frame the trees in `roots` were first built at
+  // Horizon deepening, per tree (a tree of one worker in root mode, so no sharing): its horizon
+  // in frames past its root, the iterations it ran at that horizon, and whether it has been
+  // tested (then it keeps its horizon, also when reused by a later search).
+  Frame tree_horizon[kMaxWorkers];
+  std::uint64_t tree_phase[kMaxWorkers];
+  bool tree_settled[kMaxWorkers];
   ParallelMode trees_mode = ParallelMode::kRoot;  // parallel mode the trees were built in
 
   // Per-search shared state.
@@ -79,6 +86,11 @@ struct Mctscd<G>::Impl {
 
   Impl(const G& g, const MctscdParams& p) : game(g), params(p) {
     for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
+    reset_horizons();
+  }
+
+  void reset_horizons() noexcept {
+    for (int t = 0; t < kMaxWorkers; ++t) tree_horizon[t] = params.horizon_frames, tree_phase[t] = 0, tree_settled[t] = false;
   }
 
   static constexpr std::uint32_t kIndexMask = (1u << NodePool::kWorkerShift) - 1;
@@ -94,6 +106,7 @@ struct Mctscd<G>::Impl {
   void reset_trees() noexcept {
     for (auto& p : pools) p->reset();
     for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
+    reset_horizons();
     tree_workers = 0;
   }
 
@@ -137,7 +150,7 @@ struct Mctscd<G>::Impl {
     ws.scratch = ws.state;
     game.apply(ws.scratch, ws.moves, ws.move);
     const Move keep = ws.move;
-    const Player p = search::settle(game, ws.scratch, ws.moves, ws.move, limit_frame);  // the parent's choices are not needed again
+    const Player p = search::settle(game, ws.scratch, ws.moves, ws.move, ws.limit);  // the parent's choices are not needed again
     ws.move = keep;
     const std::uint32_t h = make_node(w, ws.scratch, &keep, p, node(parent).depth + 1);
     if (h == kNullNode) {
@@ -337,7 +350,7 @@ struct Mctscd<G>::Impl {
       ws.playout_rng.reseed(ws.salt, (static_cast<std::uint64_t>(n.depth) << 32) | n.visits.load(std::memory_order_relaxed));
       rng = &ws.playout_rng;
     }
-    const Frame end = params.leaf_playout_frames > 0 ? frame_add(game.frame(s), params.leaf_playout_frames) : limit_frame;
+    const Frame end = params.leaf_playout_frames > 0 ? frame_add(game.frame(s), params.leaf_playout_frames) : ws.limit;
     // The stopper decides when the clock is actually read (worker 0 keeps the time).
     if (!play_out(game, s, ws.moves, ws.move, *rng, end, params.informed_playouts, [&] { return stopper.check(w == 0); }))
       return false;
@@ -391,7 +404,10 @@ struct Mctscd<G>::Impl {
   void run_worker(int w) noexcept {
     Worker& ws = *workers[w];
     const bool tree_mode = params.parallel == ParallelMode::kTree && n_workers > 1;
-    const std::uint32_t root = tree_mode ? roots[0] : roots[w];
+    const int tree = tree_mode ? 0 : w;
+    std::uint32_t root = roots[tree];
+    ws.limit = frame_add(root_frame, tree_horizon[tree]);
+    const bool deepening = !tree_mode && params.deepen_after > 0;  // a shared tree keeps its horizon
     // Root mode: each worker runs its share of a cap (deterministic); tree mode: one counter.
     const std::uint64_t share = tree_mode ? 0 : stopper.share(w, n_workers);
     while (!stopper.check(w == 0)) {
@@ -401,7 +417,42 @@ struct Mctscd<G>::Impl {
         break;
       }
       ++ws.iterations;
+      if (deepening && !tree_settled[w] && ++tree_phase[w] >= params.deepen_after && !deepen(w, root, ws)) break;
     }
+  }
+
+  // Horizon deepening, once tree `w` (root `root`, its own pool) has run deepen_after
+  // iterations: when its root's options are still worth the same, a fresh tree with twice the
+  // horizon replaces it (`root` then names the new root); otherwise the tree keeps its horizon
+  // for the rest of the search. False when the arena cannot hold the new root.
+  bool deepen(int w, std::uint32_t& root, Worker& ws) noexcept {
+    const Node& r = node(root);
+    double lo = 1e300, hi = -1e300;
+    int visited = 0;
+    for (std::uint32_t c = r.first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
+      if (node(c).visits.load(std::memory_order_relaxed) == 0) continue;
+      const double m = mean_for(node(c), r.player);
+      lo = std::min(lo, m), hi = std::max(hi, m);
+      ++visited;
+    }
+    const Frame horizon = tree_horizon[w];
+    if (visited < 2 || hi - lo > params.quiet_epsilon || horizon >= params.deepen_max_frames) {
+      tree_settled[w] = true;
+      return true;
+    }
+    const Player player = r.player;
+    const int depth = r.depth;
+    game.load_state(data(root).state(), ws.scratch);  // the root's state, before its pool is cleared
+    pools[w]->reset();
+    tree_horizon[w] = std::min<Frame>(params.deepen_max_frames, horizon > params.deepen_max_frames / 2 ? params.deepen_max_frames : 2 * horizon);
+    ws.limit = frame_add(root_frame, tree_horizon[w]);
+    tree_phase[w] = 0;
+    root = roots[w] = make_node(w, ws.scratch, nullptr, player, depth);
+    if (root == kNullNode) {
+      ws.capped = true;
+      return false;
+    }
+    return true;
   }
 
   // Finds `old_root` itself (an unchanged observation: the same units in the same regions, as
@@ -670,6 +721,7 @@ struct Mctscd<G>::Impl {
       st.playouts += ws.playouts;
       st.worker_iterations[w] = ws.iterations;
       st.max_depth = std::max(st.max_depth, ws.max_depth - depth_base);
+      if (ws.iterations > 0) st.horizon_frames = std::max<std::int64_t>(st.horizon_frames, ws.limit - root_frame);
       st.memory_capped |= ws.capped;
       st.aborted_iteration |= ws.aborted;
     }

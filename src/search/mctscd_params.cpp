@@ -35,6 +35,8 @@ void MctscdParams::validate() const {
     bad("leaf_playout_frames", leaf_playout_frames, "must be in 0..86400");
   if (quiet_max_frames < 0 || quiet_max_frames > 86400) bad("quiet_max_frames", quiet_max_frames, "must be in 0..86400");
   if (!(quiet_epsilon >= 0 && quiet_epsilon <= 1)) bad("quiet_epsilon", quiet_epsilon, "must be in [0, 1]");
+  if (deepen_after > 100000000) bad("deepen_after", deepen_after, "must be in 0..100000000 (0: off)");
+  if (deepen_max_frames < 1 || deepen_max_frames > 86400) bad("deepen_max_frames", deepen_max_frames, "must be in 1..86400");
   if (memory_cap_bytes < (std::size_t{1} << 20)) bad("memory_cap_bytes", memory_cap_bytes, "must be at least 1 MiB");
   if (reuse_max_age < 0) bad("reuse_max_age", reuse_max_age, "must be >= 0 (0: no bound)");
 }

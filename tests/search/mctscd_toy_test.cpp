@@ -406,6 +406,46 @@ TEST(MctscdToy, AQuietExtensionValuesAChoiceByConsequencesPastTheHorizon) {
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(std::abs(ext.children[k].mean), 0.5, 1e-9);
 }
 
+TEST(MctscdToy, HorizonDeepeningLooksFurtherOnlyWhereTheOptionsTie) {
+  const test::TwoPickGame g(late_rules());
+  InlineExecutor ex;
+  MctscdParams p = late_params();  // horizon 400, the consequence at frame 1,000
+  const auto off = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(40), ex);
+  ASSERT_EQ(off.n_children, 2);
+  EXPECT_EQ(off.children[0].mean, 0.0);
+  EXPECT_EQ(off.stats.horizon_frames, 400);
+  p.deepen_after = 4;
+  p.deepen_max_frames = 800;  // 400 -> 800: still before the consequence, so the tie stays
+  const auto capped = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(40), ex);
+  EXPECT_EQ(capped.stats.horizon_frames, 800);
+  EXPECT_EQ(capped.children[0].mean, 0.0);
+  EXPECT_EQ(capped.stats.iterations, 40u);  // a discarded tree's iterations still count against the cap
+  p.deepen_max_frames = 1600;  // 400 -> 800 -> 1,600: past frame 1,000
+  const auto deep = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(40), ex);
+  ASSERT_EQ(deep.n_children, 2);
+  EXPECT_EQ(deep.stats.horizon_frames, 1600);
+  EXPECT_EQ(deep.move.pick, 2);
+  EXPECT_NEAR(deep.value, 0.5, 1e-9);
+  // Only the last tree's visits are in the result: 40 less the 2 x 4 of the discarded trees.
+  EXPECT_EQ(deep.children[0].visits + deep.children[1].visits, 32u);
+  // Where the options differ within the horizon, the tree keeps it.
+  test::TwoPickRules soon = late_rules();
+  soon.end_frame = 300;
+  const test::TwoPickGame g_soon(soon);
+  const auto kept = Mctscd<test::TwoPickGame>(g_soon, p).search(test::TwoPickState{}, SearchBudget::capped(40), ex);
+  EXPECT_EQ(kept.stats.horizon_frames, 400);
+  EXPECT_EQ(kept.move.pick, 2);
+  EXPECT_EQ(kept.children[0].visits + kept.children[1].visits, 40u);
+  // Root-parallel workers deepen each its own tree and still agree.
+  p.threads = 2;
+  auto pool = sched::make_executor(2);
+  const auto two = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(80), *pool);
+  EXPECT_EQ(two.stats.horizon_frames, 1600);
+  EXPECT_EQ(two.move.pick, 2);
+  p.deepen_max_frames = 0;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+}
+
 TEST(MctscdToy, LeafRelativePlayoutsRunPastTheHorizonFromTheirLeaf) {
   const test::TwoPickGame g(late_rules());
   InlineExecutor ex;

@@ -114,6 +114,17 @@ struct MctscdParams {
   Frame leaf_playout_frames = 0;
   Frame quiet_max_frames = 2880;
   double quiet_epsilon = 0.002;
+  /// Horizon deepening (0: off): after this many iterations of a tree, if the means of the
+  /// root's children still lie within `quiet_epsilon` of each other (no option is yet worth
+  /// more than another: no playout reached anything that tells them apart), the tree is
+  /// discarded and the search goes on with twice the horizon, up to `deepen_max_frames`; the
+  /// test repeats after as many iterations of each new tree. A longer search spends its extra
+  /// iterations looking further where the shorter look saw nothing; where options differ the
+  /// horizon stays. Each tree keeps one horizon, so siblings are always compared over the same
+  /// span (a per-playout extension mixes spans). Single worker and root-parallel workers (each
+  /// deepens its own tree); a shared tree (tree-parallel) keeps its horizon.
+  std::uint64_t deepen_after = 0;
+  Frame deepen_max_frames = 2880;
   /// Throws InvalidArgument naming the bad field.
   void validate() const;
 };

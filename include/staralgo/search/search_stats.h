@@ -14,6 +14,7 @@ struct SearchStats {
   std::uint64_t arena_bytes = 0;   ///< bytes in arena blocks at the end
   std::uint64_t tt_hits = 0;       ///< Negamax transposition-table hits
   int max_depth = 0;               ///< deepest tree node / last completed Negamax depth
+  std::int64_t horizon_frames = 0; ///< MCTS: the longest horizon its trees ended with (deepening), frames past the root
   std::int64_t elapsed_us = 0;
   int workers = 1;
   std::vector<std::uint64_t> worker_iterations;
