@@ -444,7 +444,7 @@ struct Mctscd<G>::Impl {
     const int depth = r.depth;
     game.load_state(data(root).state(), ws.scratch);  // the root's state, before its pool is cleared
     pools[w]->reset();
-    tree_horizon[w] = std::min<Frame>(params.deepen_max_frames, horizon > params.deepen_max_frames / 2 ? params.deepen_max_frames : 2 * horizon);
+    tree_horizon[w] = horizon > params.deepen_max_frames / 2 ? params.deepen_max_frames : 2 * horizon;  // (no overflow)
     ws.limit = frame_add(root_frame, tree_horizon[w]);
     tree_phase[w] = 0;
     root = roots[w] = make_node(w, ws.scratch, nullptr, player, depth);

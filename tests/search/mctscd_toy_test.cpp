@@ -436,12 +436,14 @@ TEST(MctscdToy, HorizonDeepeningLooksFurtherOnlyWhereTheOptionsTie) {
   EXPECT_EQ(kept.stats.horizon_frames, 400);
   EXPECT_EQ(kept.move.pick, 2);
   EXPECT_EQ(kept.children[0].visits + kept.children[1].visits, 40u);
-  // Root-parallel workers deepen each its own tree and still agree.
+  // Root-parallel workers deepen each its own tree (40 iterations each): both trees end at
+  // 1,600 frames with 32 visits, so the merged root holds 64 (72 if one had kept its first tree).
   p.threads = 2;
   auto pool = sched::make_executor(2);
   const auto two = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(80), *pool);
   EXPECT_EQ(two.stats.horizon_frames, 1600);
   EXPECT_EQ(two.move.pick, 2);
+  EXPECT_EQ(two.children[0].visits + two.children[1].visits, 64u);
   p.deepen_max_frames = 0;
   EXPECT_THROW(p.validate(), InvalidArgument);
 }
