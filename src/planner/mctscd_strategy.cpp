@@ -147,6 +147,8 @@ const ParamSchema<Settings>& schema() {
     t.flag("reuse", "keep the subtree matching the next observed root", [](Settings& x) -> auto& { return x.engine.reuse_tree; });
     t.number("reuse_age", 0, 86400, "tree reuse: frames after a tree was built that it may still be reused (0: no bound; auto: 12 over scripts, none with ponder or over orders)",
              [](Settings& x) -> auto& { return x.reuse_age; });
+    t.flag("reuse_same", "tree reuse past reuse_age: still reuse a tree whose root is the new observation unchanged",
+           [](Settings& x) -> auto& { return x.engine.reuse_unchanged; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     t.number("line_visits", 1, 1000000, "scripts: visits a later squad's node needs for the squad to take the line's move (else it keeps its script)",
              [](Settings& x) -> auto& { return x.line_visits; });

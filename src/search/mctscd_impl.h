@@ -523,15 +523,17 @@ struct Mctscd<G>::Impl {
     for (auto& p : pools) used += p->bytes_used();  // spare blocks kept by resets do not count
     const Frame now = game.frame(root);
     const bool fresh_enough = params.reuse_max_age <= 0 || (now >= trees_born && now - trees_born <= params.reuse_max_age);
+    // Past the age bound, reuse_unchanged still keeps a tree whose old root is the observation.
+    const bool only_unchanged = !fresh_enough && params.reuse_unchanged;
     const bool can_reuse = params.reuse_tree && tree_workers == n && trees_mode == params.parallel &&
-                           used < params.memory_cap_bytes / 2 && fresh_enough;
+                           used < params.memory_cap_bytes / 2 && (fresh_enough || only_unchanged);
     const std::uint64_t key = game.state_key(root);
     std::uint32_t new_roots[kMaxWorkers];
     bool reuse = can_reuse;
     State& tmp = workers[0]->scratch;
     for (int t = 0; t < trees && reuse; ++t) {
       new_roots[t] = roots[t] == kNullNode ? kNullNode : match(roots[t], key, tmp);
-      reuse = new_roots[t] != kNullNode;
+      reuse = new_roots[t] != kNullNode && (!only_unchanged || new_roots[t] == roots[t]);
     }
     for (int w = 0; w < n; ++w) {
       pools[w]->set_cap(cap_per_worker);

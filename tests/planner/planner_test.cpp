@@ -612,19 +612,29 @@ TEST(PlannerPonder, SearchesAheadWhileEverySquadIsUnderWayAndTheNextCallReusesIt
 
 // Over scripts a tree is reused for one observation (a repeated call, async slices), not from
 // one decision to the next: a call 24 frames later starts a fresh tree unless `reuse_age=0`
-// lifts the bound (docs/algorithms.md, tree reuse).
+// lifts the bound (docs/algorithms.md, tree reuse). `reuse_same=1` keeps a tree past the bound
+// only while the observation is unchanged: the same units in the same regions.
 TEST(PlannerTreeReuse, ATreeServesOneObservationNotTheNextDecision) {
-  for (const bool unbounded : {false, true}) {
-    Planner planner(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = unbounded ? "mctscd:reuse_age=0" : "mctscd"; }));
+  for (const char* spec : {"mctscd", "mctscd:reuse_age=0", "mctscd:reuse_same=1"}) {
+    const std::string algo = spec;
+    Planner planner(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = algo; }));
     Snapshot s = skirmish();
     const Plan first = planner.plan(s, SearchBudget::capped(200));
-    EXPECT_EQ(first.stats.reused_nodes, 0u);
+    EXPECT_EQ(first.stats.reused_nodes, 0u) << algo;
     const Plan again = planner.plan(s, SearchBudget::capped(200));
-    EXPECT_GT(again.stats.reused_nodes, 0u) << "unbounded " << unbounded;
+    EXPECT_GT(again.stats.reused_nodes, 0u) << algo;
     s.frame += 24;  // the same units a decision later
     const Plan later = planner.plan(s, SearchBudget::capped(200));
-    if (unbounded) EXPECT_GT(later.stats.reused_nodes, 0u);
-    else EXPECT_EQ(later.stats.reused_nodes, 0u);
+    if (algo == "mctscd") EXPECT_EQ(later.stats.reused_nodes, 0u);
+    else EXPECT_GT(later.stats.reused_nodes, 0u) << algo;
+    if (algo != "mctscd:reuse_same=1") continue;
+    s.frame += 24;
+    s.enemies[1].region = 9;  // the Dragoons moved on: a new observation, past the bound
+    const Plan moved = planner.plan(s, SearchBudget::capped(200));
+    EXPECT_EQ(moved.stats.reused_nodes, 0u) << algo;
+    s.frame += 24;  // unchanged since the fresh tree, which is now past the bound in its turn
+    const Plan still = planner.plan(s, SearchBudget::capped(200));
+    EXPECT_GT(still.stats.reused_nodes, 0u) << algo;
   }
 }
 

@@ -86,6 +86,10 @@ struct MctscdParams {
   /// behind, and their playouts run ever longer to the new root's horizon: 11 -> 40 µs an
   /// iteration over 40 calls on fightingspirit-mid (bench/call_loop.py).
   Frame reuse_max_age = 0;
+  /// Past reuse_max_age, a tree is still reused when its old root itself matches the new
+  /// observation (nothing changed that the state key sees: same units in the same regions,
+  /// same orders under way); its subtree is not searched for a match.
+  bool reuse_unchanged = false;
   /// Minimax backups (0: off): a node also keeps the minimax of its children's backed-up values
   /// (max where kMax decides, min where kMin does; its mean while no child has minimax_visits),
   /// and the tree policy, the final choice and the root means read
