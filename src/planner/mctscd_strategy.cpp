@@ -149,6 +149,8 @@ const ParamSchema<Settings>& schema() {
              [](Settings& x) -> auto& { return x.reuse_age; });
     t.flag("reuse_same", "tree reuse past reuse_age: still reuse a tree whose root is the new observation unchanged",
            [](Settings& x) -> auto& { return x.engine.reuse_unchanged; });
+    t.flag("reuse_frozen", "tree reuse: an observation matched at the old root is searched from that root's frame, not the observed one",
+           [](Settings& x) -> auto& { return x.engine.reuse_frozen; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     t.number("line_visits", 1, 1000000, "scripts: visits a later squad's node needs for the squad to take the line's move (else it keeps its script)",
              [](Settings& x) -> auto& { return x.line_visits; });

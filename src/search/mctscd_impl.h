@@ -67,6 +67,7 @@ struct Mctscd<G>::Impl {
   std::uint32_t roots[kMaxWorkers];
   int tree_workers = 0;  // workers of the trees in `roots` (0: no tree)
   Frame trees_born = 0;  // the root frame the trees in `roots` were first built at
+  Frame trees_frame = 0;  // the root frame their searches run from (reuse_frozen keeps it)
   // Horizon deepening, per tree (a tree of one worker in root mode, so no sharing): its horizon
   // in frames past its root, the iterations it ran at that horizon, and whether it has been
   // tested (then it keeps its horizon, also when reused by a later search).
@@ -545,6 +546,20 @@ struct Mctscd<G>::Impl {
       ws.capped = ws.aborted = false;
     }
     std::uint64_t reused = 0;
+    // reuse_frozen: an observation every tree matched at its old root is searched from that
+    // root's state and frame, so the tree's stored states keep one time base (their playouts
+    // end at the horizon they were expanded for).
+    bool frozen = reuse && params.reuse_frozen;
+    for (int t = 0; t < trees && frozen; ++t) frozen = new_roots[t] == roots[t];
+    if (frozen) {
+      root_frame = trees_frame;
+      limit_frame = frame_add(root_frame, params.horizon_frames);
+      quiet_limit = std::max(limit_frame, frame_add(root_frame, params.quiet_max_frames));
+      reused = tree_mode ? total_nodes() - 1 : 0;
+      if (!tree_mode)
+        for (int t = 0; t < trees; ++t) reused += pools[t]->count() - 1;
+      reuse = false;  // nothing below to redo
+    }
     for (int t = 0; t < trees && reuse; ++t) {
       // The matched node takes the observed state; its children stay, as approximations.
       NodeData& d = data(new_roots[t]);
@@ -566,11 +581,12 @@ struct Mctscd<G>::Impl {
       roots[t] = new_roots[t];
       reused += same_root ? (tree_mode ? total_nodes() : pools[t]->count()) - 1 : subtree_size(new_roots[t], 4096) - 1;
     }
-    if (!reuse) {
+    if (!reuse && !frozen) {
       reset_trees();
       reused = 0;
       for (int t = 0; t < trees; ++t) roots[t] = make_node(t, root, nullptr, root_player, 0);
       trees_born = now;
+      trees_frame = root_frame;
     }
     tree_workers = n;
     trees_mode = params.parallel;

@@ -613,9 +613,10 @@ TEST(PlannerPonder, SearchesAheadWhileEverySquadIsUnderWayAndTheNextCallReusesIt
 // Over scripts a tree is reused for one observation (a repeated call, async slices), not from
 // one decision to the next: a call 24 frames later starts a fresh tree unless `reuse_age=0`
 // lifts the bound (docs/algorithms.md, tree reuse). `reuse_same=1` keeps a tree past the bound
-// only while the observation is unchanged: the same units in the same regions.
+// only while the observation is unchanged: the same units in the same regions (with
+// `reuse_frozen=1` searched from the frame the tree was built at).
 TEST(PlannerTreeReuse, ATreeServesOneObservationNotTheNextDecision) {
-  for (const char* spec : {"mctscd", "mctscd:reuse_age=0", "mctscd:reuse_same=1"}) {
+  for (const char* spec : {"mctscd", "mctscd:reuse_age=0", "mctscd:reuse_same=1", "mctscd:reuse_same=1,reuse_frozen=1"}) {
     const std::string algo = spec;
     Planner planner(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = algo; }));
     Snapshot s = skirmish();
@@ -627,7 +628,7 @@ TEST(PlannerTreeReuse, ATreeServesOneObservationNotTheNextDecision) {
     const Plan later = planner.plan(s, SearchBudget::capped(200));
     if (algo == "mctscd") EXPECT_EQ(later.stats.reused_nodes, 0u);
     else EXPECT_GT(later.stats.reused_nodes, 0u) << algo;
-    if (algo != "mctscd:reuse_same=1") continue;
+    if (algo.find("reuse_same") == std::string::npos) continue;
     s.frame += 24;
     s.enemies[1].region = 9;  // the Dragoons moved on: a new observation, past the bound
     const Plan moved = planner.plan(s, SearchBudget::capped(200));

@@ -236,6 +236,37 @@ TEST(MctscdToy, TreeReuseStopsWhenTheTreeIsOlderThanTheBound) {
   EXPECT_THROW(bad.validate(), InvalidArgument);
 }
 
+// A tree reused at its old root keeps its descendants' frames. Taking the observed, later
+// frame at the root lets playouts from those descendants run to the later horizon, past what
+// they were expanded for; reuse_frozen searches from the old root's frame instead. With a
+// 6-frame horizon no game of 40 stones ends (at most 12 are taken), so every value is 0; the
+// same pile 100 frames later reuses the tree, and only the unfrozen search plays games to
+// their end from the old descendants.
+TEST(MctscdToy, AFrozenReuseSearchesFromTheOldRootsFrame) {
+  const ToyGame g;
+  InlineExecutor ex;
+  auto at = [](Frame f) {
+    ToyState s = pile(40);
+    s.frame = f;
+    s.ready[0] = s.ready[1] = f;
+    return s;
+  };
+  for (const bool frozen : {false, true}) {
+    MctscdParams p = toy_params();
+    p.horizon_frames = 6;
+    p.reuse_frozen = frozen;
+    Mctscd<ToyGame> mcts(g, p);
+    const auto first = mcts.search(at(0), SearchBudget::capped(300), ex);
+    for (int k = 0; k < first.n_children; ++k) EXPECT_EQ(first.children[k].mean, 0.0);
+    const auto later = mcts.search(at(100), SearchBudget::capped(300), ex);
+    EXPECT_GT(later.stats.reused_nodes, 0u) << "frozen " << frozen;
+    bool decided = false;
+    for (int k = 0; k < later.n_children; ++k) decided |= later.children[k].mean != 0.0;
+    EXPECT_EQ(decided, !frozen);
+    EXPECT_EQ(later.stats.horizon_frames, 6);
+  }
+}
+
 TEST(MctscdToy, TreeReuseKeepsTheMatchingSubtree) {
   const ToyGame g;
   MctscdParams p = toy_params();

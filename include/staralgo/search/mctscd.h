@@ -90,6 +90,10 @@ struct MctscdParams {
   /// observation (nothing changed that the state key sees: same units in the same regions,
   /// same orders under way); its subtree is not searched for a match.
   bool reuse_unchanged = false;
+  /// A tree reused at its old root (the observation unchanged) is searched from that root's
+  /// stored state and frame instead of taking the observed one, so its descendants' frames and
+  /// the horizon stay on one time base (the observation's later frame is not seen).
+  bool reuse_frozen = false;
   /// Minimax backups (0: off): a node also keeps the minimax of its children's backed-up values
   /// (max where kMax decides, min where kMin does; its mean while no child has minimax_visits),
   /// and the tree policy, the final choice and the root means read
