@@ -27,6 +27,14 @@ ToyState pile(int stones) {
   return s;
 }
 
+// The same pile at frame f, both players ready (the state key ignores the frame).
+ToyState pile_at(int stones, Frame f) {
+  ToyState s = pile(stones);
+  s.frame = f;
+  s.ready[0] = s.ready[1] = f;
+  return s;
+}
+
 // The unique optimal first move of a pile, or 0 when there is none.
 int optimal_take(const ToyGame& g, int stones, Frame limit) {
   int best = 0, winners = 0;
@@ -209,18 +217,12 @@ TEST(MctscdToy, TreeReuseStopsWhenTheTreeIsOlderThanTheBound) {
   // more than reuse_max_age frames before the new root; then a fresh tree starts the clock again.
   const ToyGame g;
   InlineExecutor ex;
-  auto later = [](Frame f) {
-    ToyState s = pile(10);
-    s.frame = f;
-    s.ready[0] = s.ready[1] = f;
-    return s;
-  };
   auto reused_at = [&](Frame bound, std::initializer_list<Frame> frames) {
     MctscdParams p = toy_params();
     p.reuse_max_age = bound;
     Mctscd<ToyGame> mcts(g, p);
     std::vector<std::uint64_t> out;
-    for (Frame f : frames) out.push_back(mcts.search(later(f), SearchBudget::capped(300), ex).stats.reused_nodes);
+    for (Frame f : frames) out.push_back(mcts.search(pile_at(10, f), SearchBudget::capped(300), ex).stats.reused_nodes);
     return out;
   };
   const std::vector<std::uint64_t> unbounded = reused_at(0, {0, 100, 200});
@@ -245,20 +247,14 @@ TEST(MctscdToy, TreeReuseStopsWhenTheTreeIsOlderThanTheBound) {
 TEST(MctscdToy, AFrozenReuseSearchesFromTheOldRootsFrame) {
   const ToyGame g;
   InlineExecutor ex;
-  auto at = [](Frame f) {
-    ToyState s = pile(40);
-    s.frame = f;
-    s.ready[0] = s.ready[1] = f;
-    return s;
-  };
   for (const bool frozen : {false, true}) {
     MctscdParams p = toy_params();
     p.horizon_frames = 6;
     p.reuse_frozen = frozen;
     Mctscd<ToyGame> mcts(g, p);
-    const auto first = mcts.search(at(0), SearchBudget::capped(300), ex);
+    const auto first = mcts.search(pile_at(40, 0), SearchBudget::capped(300), ex);
     for (int k = 0; k < first.n_children; ++k) EXPECT_EQ(first.children[k].mean, 0.0);
-    const auto later = mcts.search(at(100), SearchBudget::capped(300), ex);
+    const auto later = mcts.search(pile_at(40, 100), SearchBudget::capped(300), ex);
     EXPECT_GT(later.stats.reused_nodes, 0u) << "frozen " << frozen;
     bool decided = false;
     for (int k = 0; k < later.n_children; ++k) decided |= later.children[k].mean != 0.0;
