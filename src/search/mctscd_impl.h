@@ -581,6 +581,9 @@ struct Mctscd<G>::Impl {
       roots[t] = new_roots[t];
       reused += same_root ? (tree_mode ? total_nodes() : pools[t]->count()) - 1 : subtree_size(new_roots[t], 4096) - 1;
     }
+    // A root that took the observed state is the tree's time base from now on (a later frozen
+    // reuse of it must not search from the frame the tree was first built at).
+    if (reuse) trees_frame = root_frame;
     if (!reuse && !frozen) {
       reset_trees();
       reused = 0;
