@@ -551,16 +551,17 @@ struct Mctscd<G>::Impl {
     // end at the horizon they were expanded for).
     bool frozen = reuse && params.reuse_frozen;
     for (int t = 0; t < trees && frozen; ++t) frozen = new_roots[t] == roots[t];
-    if (frozen) {
-      root_frame = trees_frame;
-      limit_frame = frame_add(root_frame, params.horizon_frames);
-      quiet_limit = std::max(limit_frame, frame_add(root_frame, params.quiet_max_frames));
-      reused = tree_mode ? total_nodes() - 1 : 0;
-      if (!tree_mode)
-        for (int t = 0; t < trees; ++t) reused += pools[t]->count() - 1;
-      reuse = false;  // nothing below to redo
-    }
     for (int t = 0; t < trees && reuse; ++t) {
+      const bool same_root = roots[t] == new_roots[t];
+      roots[t] = new_roots[t];
+      // Reused nodes: the whole pool when the old root itself matched (the usual case between
+      // frames and async slices); else the matched subtree, counted up to a bound so that a
+      // huge tree cannot eat the budget (the count is then a lower bound).
+      const std::uint64_t kept = same_root ? (tree_mode ? total_nodes() : pools[t]->count()) - 1 : subtree_size(new_roots[t], 4096) - 1;
+      if (frozen) {
+        reused += kept;
+        continue;
+      }
       // The matched node takes the observed state; its children stay, as approximations.
       NodeData& d = data(new_roots[t]);
       const std::size_t ss = game.state_bytes(root);
@@ -574,17 +575,18 @@ struct Mctscd<G>::Impl {
       d.bytes = bytes;
       d.state_size = static_cast<std::uint32_t>(ss);
       d.summary_state.store(NodeData::kSummaryEmpty, std::memory_order_relaxed);  // new state, new choices
-      // Reused nodes: the whole pool when the old root itself matched (the usual case between
-      // frames and async slices); else the matched subtree, counted up to a bound so that a
-      // huge tree cannot eat the budget (the count is then a lower bound).
-      const bool same_root = roots[t] == new_roots[t];
-      roots[t] = new_roots[t];
-      reused += same_root ? (tree_mode ? total_nodes() : pools[t]->count()) - 1 : subtree_size(new_roots[t], 4096) - 1;
+      reused += kept;
     }
-    // A root that took the observed state is the tree's time base from now on (a later frozen
-    // reuse of it must not search from the frame the tree was first built at).
-    if (reuse) trees_frame = root_frame;
-    if (!reuse && !frozen) {
+    if (reuse && frozen) {
+      root_frame = trees_frame;
+      limit_frame = frame_add(root_frame, params.horizon_frames);
+      quiet_limit = std::max(limit_frame, frame_add(root_frame, params.quiet_max_frames));
+    } else if (reuse) {
+      // A root that took the observed state is the tree's time base from now on (a later frozen
+      // reuse of it must not search from the frame the tree was first built at).
+      trees_frame = root_frame;
+    }
+    if (!reuse) {
       reset_trees();
       reused = 0;
       for (int t = 0; t < trees; ++t) roots[t] = make_node(t, root, nullptr, root_player, 0);
