@@ -137,6 +137,54 @@ TEST(SquadScripts, UnmergedEveryScriptWithAGoalIsAnOptionOfItsOwn) {
   }
 }
 
+TEST(SquadScripts, AllOptionsAgreeWithEachScriptAskedAlone) {
+  // options() orders the regions by distance once and asks every script's goal of that list;
+  // option_for() asks one script with a pass over the regions. Over random positions on the grid
+  // (ties in distance between regions, the unreachable region 16, flyers, buildings, both sides)
+  // the two must name the same goal, fight and actions for every script.
+  ModelFixture f;
+  ScriptParams unmerged;
+  unmerged.merge = ScriptParams::Merge::kNone;
+  const ScriptPortfolio p(*f.fm, unmerged);
+  const char* types[] = {"Terran_Marine",   "Terran_Vulture", "Terran_Wraith",       "Terran_Bunker",       "Terran_Command_Center",
+                         "Zerg_Zergling",   "Zerg_Mutalisk",  "Zerg_Sunken_Colony",  "Zerg_Hatchery",       "Zerg_Overlord",
+                         "Protoss_Zealot", "Protoss_Dragoon", "Terran_Siege_Tank_Tank_Mode"};
+  Rng rng(20261224);
+  int compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    GameState s;
+    s.set_frame(1000);
+    const int groups = 2 + static_cast<int>(rng.below(18));
+    for (int g = 0; g < groups; ++g)
+      f.add(s, g % 2 == 0 ? Player::kMax : Player::kMin, types[rng.below(std::size(types))], 1 + static_cast<int>(rng.below(12)),
+            static_cast<RegionId>(rng.below(17)));
+    f.fm->normalize_root(s);
+    for (const Player side : {Player::kMax, Player::kMin}) {
+      Squad q;
+      p.next_squad(s, side, q);
+      if (q.n == 0) continue;
+      ScriptOption each[kScriptCount];
+      Action acts[kScriptCount * kMaxGroups];
+      const int n = p.options(s, q, each, acts);
+      std::uint8_t covered = 0;
+      for (int o = 0; o < n; ++o) covered |= each[o].scripts;
+      for (int sc = 1; sc < kScriptCount; ++sc) {
+        ScriptOption one;
+        Action one_acts[kMaxGroups];
+        const bool has = p.option_for(s, q, static_cast<Script>(sc), one, one_acts);
+        ASSERT_EQ(has, (covered >> sc & 1) != 0) << "trial " << trial << " " << to_string(static_cast<Script>(sc));
+        if (!has) continue;
+        int o = 0;
+        while (each[o].script != static_cast<Script>(sc)) ++o;
+        EXPECT_EQ(one, each[o]) << "trial " << trial << " " << to_string(one.script);
+        for (int m = 0; m < q.n; ++m) EXPECT_EQ(one_acts[m], acts[o * q.n + m]) << "trial " << trial << " member " << m;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
 TEST(SquadScripts, MergedByGoalScriptsWithOneFirstStepStayApart) {
   // Twelve Marines at home in region 0 of the grid; 30 Zerglings in region 2 and 2 in region 3,
   // both reached through region 1. Advance heads for the nearest enemy (2), raid and gather
