@@ -263,6 +263,45 @@ TEST(MctscdToy, AFrozenReuseSearchesFromTheOldRootsFrame) {
   }
 }
 
+// A tree re-rooted at a descendant takes the observed state and frame there; a later frozen
+// reuse of that root must search from that frame, not from the frame the tree was first built
+// at. Eight iterations from 12 stones at frame 0 leave the node "9 stones, kMax to move, kMin
+// busy one frame more" a leaf; the same position observed at frame 50 re-roots the tree there
+// and expands its children from frame 50; observed again at frame 150 (frozen), the search
+// runs from the root's state at frame 50. With a 6-frame horizon and half the value lost every
+// 10 frames, a search that took frame 0 as its root frame would stop every playout at once and
+// discount every end by at least 0.5^5: its new iterations would average at most 0.031 in size.
+TEST(MctscdToy, AFrozenReuseOfAReRootedTreeSearchesFromTheNewRootsFrame) {
+  const ToyGame g;
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.horizon_frames = 6;
+  p.discount_per_10_frames = 0.5;
+  p.reuse_frozen = true;
+  Mctscd<ToyGame> mcts(g, p);
+  auto observed = [](Frame f) {
+    ToyState s = pile_at(9, f);
+    s.ready[1] = f + 1;
+    return s;
+  };
+  auto sum_and_visits = [](const auto& r) {
+    double sum = 0;
+    std::uint64_t visits = 0;
+    for (int k = 0; k < r.n_children; ++k) sum += r.children[k].mean * r.children[k].visits, visits += r.children[k].visits;
+    return std::pair{sum, visits};
+  };
+  mcts.search(pile_at(12, 0), SearchBudget::capped(8), ex);
+  const auto rerooted = mcts.search(observed(50), SearchBudget::capped(300), ex);
+  ASSERT_EQ(rerooted.stats.reused_nodes, 1u) << "the matched node should be a leaf of the first tree";
+  const auto frozen = mcts.search(observed(150), SearchBudget::capped(300), ex);
+  ASSERT_GT(frozen.stats.reused_nodes, 1u);
+  const auto [sum_before, visits_before] = sum_and_visits(rerooted);
+  const auto [sum_after, visits_after] = sum_and_visits(frozen);
+  ASSERT_GT(visits_after, visits_before);
+  const double new_mean = (sum_after - sum_before) / static_cast<double>(visits_after - visits_before);
+  EXPECT_GT(std::abs(new_mean), 0.1) << "the frozen search ran from a frame before its root's";
+}
+
 TEST(MctscdToy, TreeReuseKeepsTheMatchingSubtree) {
   const ToyGame g;
   MctscdParams p = toy_params();
@@ -666,3 +705,4 @@ TEST(MctscdToy, ParamsValidateNamesTheField) {
 
 }  // namespace
 }  // namespace staralgo::search
+
