@@ -303,9 +303,20 @@ struct Mctscd<G>::Impl {
   }
 
   // The tree policy at `h` (its state in ws.state): an existing or new child, or kNullNode.
-  std::uint32_t select(int w, std::uint32_t h, Worker& ws) noexcept {
+  // `below_root`: h is not the root of the search.
+  std::uint32_t select(int w, std::uint32_t h, Worker& ws, bool below_root) noexcept {
     Node& n = node(h);
     const std::uint32_t first = n.first_child.load(std::memory_order_acquire);
+    if (params.blind_opponent && below_root && n.player == Player::kMin && game.frame(ws.state) == root_frame) {
+      // The opponent's decisions at the root's frame come after ours only because the search
+      // takes turns; in the game both are made at once, so the opponent does not see ours. It
+      // takes its policy's move (its own script, for a game of scripts), not its best answer.
+      const bool summarized = choices_at(h, n.player, ws);
+      draw(ws, summarized, Draw::kPolicy);
+      if (const std::uint32_t c = find_child(h, game.move_hash(ws.move)); c != kNullNode) return c;
+      if (const std::uint32_t c = expand_drawn(w, h, ws, summarized); c != kNullNode) return c;
+      return first == kNullNode ? kNullNode : best_child(h, true);  // the arena is full
+    }
     switch (params.tree_policy) {
       case TreePolicy::kInformedEpsilonGreedy:
       case TreePolicy::kEpsilonGreedy: {
@@ -380,7 +391,7 @@ struct Mctscd<G>::Impl {
       if (n.player == Player::kNone || len >= kMaxPath) break;
       if (params.max_depth > 0 && n.depth >= params.max_depth) break;
       if (h != root && n.visits.load(std::memory_order_relaxed) == 0) break;
-      const std::uint32_t c = select(w, h, ws);
+      const std::uint32_t c = select(w, h, ws, h != root);
       if (c == kNullNode) break;
       h = c;
       game.load_state(data(h).state(), ws.state);

@@ -389,6 +389,47 @@ TEST(MctscdToy, MinimaxBackupsSeeTheRefutationThatMeansAverageAway) {
   EXPECT_EQ(half.move.pick, 2);
 }
 
+}  // namespace
+// The trap of the test above, with an opponent whose policy always answers 3 (one of the five
+// replies that lose to pick 1): a habit, not a best answer.
+class HabitTwoPickGame : public test::TwoPickGame {
+ public:
+  using test::TwoPickGame::TwoPickGame;
+  void sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept {
+    if (s.picked == 1) out.pick = 3;
+    else sample_uniform(m, rng, out);
+  }
+};
+template class Mctscd<HabitTwoPickGame>;
+namespace {
+
+// Both picks are made at frame 0, the root's frame: in the game they would be simultaneous, and
+// the turn-taking tree shows the opponent our pick. A blind opponent (blind_opponent) answers
+// with its policy instead, so pick 1 is worth its habitual answer (+1) and is chosen; with the
+// opponent searched, pick 1 is refuted and pick 2 chosen.
+TEST(MctscdToy, ABlindOpponentAnswersTheRootFramesPicksWithItsPolicy) {
+  const HabitTwoPickGame g(trap_rules());
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;
+  p.minimax_weight = 1.0;
+  p.minimax_visits = 1;
+  const auto searched = Mctscd<HabitTwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(60), ex);
+  p.blind_opponent = true;
+  const auto blind = Mctscd<HabitTwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(60), ex);
+  ASSERT_TRUE(searched.has_move && blind.has_move);
+  EXPECT_EQ(searched.move.pick, 2);
+  EXPECT_EQ(blind.move.pick, 1);
+  auto mean_of = [&](const MctscdResult<HabitTwoPickGame>& r, std::uint8_t pick) {
+    for (int k = 0; k < r.n_children; ++k)
+      if (r.children[k].move_hash == g.move_hash(test::TwoPickMove{pick})) return r.children[k].mean;
+    return 99.0;
+  };
+  EXPECT_NEAR(mean_of(blind, 1), 1.0, 1e-6);  // only the habitual answer is ever played
+  EXPECT_NEAR(mean_of(blind, 2), 0.2, 1e-6);
+  EXPECT_NEAR(mean_of(searched, 1), -1.0, 1e-6);
+}
+
 // Two moves 0.1 apart, each followed by a die (the playout's draw among eight) worth up to
 // 0.8 either way: the dice hide the move from a few playouts unless siblings share them.
 test::TwoPickRules dice_rules() {

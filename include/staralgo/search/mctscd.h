@@ -94,6 +94,10 @@ struct MctscdParams {
   /// stored state and frame instead of taking the observed one, so its descendants' frames and
   /// the horizon stay on one time base (the observation's later frame is not seen).
   bool reuse_frozen = false;
+  /// The opponent's decisions at the root's frame (which a turn-taking tree puts after ours,
+  /// as if it saw them) follow the game's policy instead of the tree policy: the opponent is
+  /// not given our simultaneous choice to answer. Later decisions are searched as usual.
+  bool blind_opponent = false;
   /// Minimax backups (0: off): a node also keeps the minimax of its children's backed-up values
   /// (max where kMax decides, min where kMin does; its mean while no child has minimax_visits),
   /// and the tree policy, the final choice and the root means read
