@@ -151,6 +151,8 @@ const ParamSchema<Settings>& schema() {
            [](Settings& x) -> auto& { return x.engine.reuse_unchanged; });
     t.flag("reuse_frozen", "tree reuse: an observation matched at the old root is searched from that root's frame, not the observed one",
            [](Settings& x) -> auto& { return x.engine.reuse_frozen; });
+    t.flag("simultaneous", "the opponent's decisions at the root's frame are searched with statistics shared across our choices there (decoupled UCT), not as answers to them",
+           [](Settings& x) -> auto& { return x.engine.simultaneous_opponent; });
     t.flag("blind", "the opponent's decisions at the root's frame follow the playout policy (its own script), not its best answer to ours",
            [](Settings& x) -> auto& { return x.engine.blind_opponent; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });

@@ -53,6 +53,9 @@ struct Mctscd<G>::Impl {
     Move move;
     Summary summary;
     std::uint32_t path[kMaxPath];
+    /// simultaneous_opponent: the shared-statistics key of the opponent's choice at path[i]
+    /// (0: the node is not one of the opponent's decisions at the root's frame).
+    std::uint64_t sim_key[kMaxPath];
     std::uint64_t iterations = 0, playouts = 0;
     Frame limit = 0;  ///< playouts and expansions stop at this frame (the root's plus its tree's horizon)
     int max_depth = 0;
@@ -84,6 +87,42 @@ struct Mctscd<G>::Impl {
   int n_workers = 1;
   std::uint64_t searches = 0;  // calls so far: successive searches draw fresh random streams
   int last_trees = 0;  // trees of the last search (0: none to read)
+
+  // simultaneous_opponent: statistics of the opponent's choices at the root's frame, shared by
+  // every line of our choices there (an open-addressed table, cleared at each search; lock-free:
+  // a key is claimed by compare-exchange, counts are relaxed atomics as in the nodes).
+  struct SimEntry {
+    std::atomic<std::uint64_t> key{0};
+    std::atomic<std::uint32_t> visits{0};
+    std::atomic<double> value_sum{0.0};
+  };
+  static constexpr int kSimBits = 12;
+  std::unique_ptr<SimEntry[]> sim;
+
+  void clear_sim() noexcept {
+    for (std::size_t i = 0; i < (std::size_t{1} << kSimBits); ++i) {
+      sim[i].key.store(0, std::memory_order_relaxed);
+      sim[i].visits.store(0, std::memory_order_relaxed);
+      sim[i].value_sum.store(0.0, std::memory_order_relaxed);
+    }
+  }
+  static std::uint64_t sim_mix(std::uint64_t ctx, std::uint64_t h) noexcept {
+    std::uint64_t x = (ctx ^ h) * 0x9E3779B97F4A7C15ull;
+    return (x ^ (x >> 31)) | 1;  // 0 means "no entry"
+  }
+  SimEntry* sim_find(std::uint64_t key, bool insert) noexcept {
+    constexpr std::uint64_t mask = (std::uint64_t{1} << kSimBits) - 1;
+    std::uint64_t i = (key * 0xD6E8FEB86659FD93ull) >> (64 - kSimBits);
+    for (int probe = 0; probe < 32; ++probe, i = (i + 1) & mask) {
+      SimEntry& e = sim[i];
+      std::uint64_t k = e.key.load(std::memory_order_acquire);
+      if (k == key) return &e;
+      if (k != 0) continue;
+      if (!insert) return nullptr;
+      if (e.key.compare_exchange_strong(k, key, std::memory_order_acq_rel) || k == key) return &e;
+    }
+    return nullptr;  // full around this key: the choice is made without shared statistics
+  }
 
   Impl(const G& g, const MctscdParams& p) : game(g), params(p) {
     for (int w = 0; w < kMaxWorkers; ++w) roots[w] = kNullNode;
@@ -186,11 +225,13 @@ struct Mctscd<G>::Impl {
   // Minimax backups: node `h` (just backed up) takes the max (kMax decides) or min (kMin) of
   // its children's minimax over those with minimax_visits, else its own mean; with
   // minimax_min_only a kMax node takes their visit-weighted mean.
-  void back_up_minimax(std::uint32_t h) noexcept {
+  // `mean_node`: the opponent decides here without seeing our choices (simultaneous_opponent), so
+  // its children count by their visits, not by the best of them for it.
+  void back_up_minimax(std::uint32_t h, bool mean_node = false) noexcept {
     Node& n = node(h);
     const double visits = n.visits.load(std::memory_order_relaxed);
     double mm = visits > 0 ? n.value_sum.load(std::memory_order_relaxed) / visits : 0.0;
-    if (n.player == Player::kMax && params.minimax_min_only) {
+    if (mean_node || (n.player == Player::kMax && params.minimax_min_only)) {
       double sum = 0, weight = 0;
       for (std::uint32_t c = n.first_child.load(std::memory_order_acquire); c != kNullNode; c = node(c).next_sibling) {
         const Node& cn = node(c);
@@ -302,6 +343,58 @@ struct Mctscd<G>::Impl {
     return expand(w, h, ws);
   }
 
+  // The choice i of the choices choices_at() gave, into ws.move; false when it cannot be read
+  // from a summary (then ws.moves is computed and `summarized` cleared).
+  void decode_choice(std::uint32_t h, Worker& ws, bool& summarized, std::uint64_t i) noexcept {
+    if constexpr (kSummaries) {
+      if (summarized) {
+        if constexpr (requires { game.decode(ws.summary, i, ws.move); }) {
+          game.decode(ws.summary, i, ws.move);
+          return;
+        } else {
+          game.moves(ws.state, node(h).player, ws.moves);
+          summarized = false;
+        }
+      }
+    }
+    game.decode(ws.moves, i, ws.move);
+  }
+
+  // simultaneous_opponent at one of the opponent's decisions at the root's frame: UCB1 over the
+  // statistics its choices share across our choices (`ctx` names the opponent's own earlier
+  // choices at this frame), then that choice's child here. Sets `key` to the statistics' key.
+  std::uint32_t select_simultaneous(int w, std::uint32_t h, Worker& ws, std::uint64_t ctx, std::uint64_t& key) noexcept {
+    key = 0;
+    bool summarized = choices_at(h, Player::kMin, ws);
+    constexpr int kMaxSimChoices = 64;
+    const int count = static_cast<int>(std::min<std::uint64_t>(choice_count(ws, summarized), kMaxSimChoices));
+    if (count == 0) return kNullNode;
+    std::uint32_t visits[kMaxSimChoices];
+    double sums[kMaxSimChoices];
+    double total = 0;
+    for (int i = 0; i < count; ++i) {
+      decode_choice(h, ws, summarized, static_cast<std::uint64_t>(i));
+      const SimEntry* e = sim_find(sim_mix(ctx, game.move_hash(ws.move)), false);
+      visits[i] = e ? e->visits.load(std::memory_order_relaxed) : 0;
+      sums[i] = e ? e->value_sum.load(std::memory_order_relaxed) : 0.0;
+      total += visits[i];
+    }
+    int pick = -1;
+    double best = -1e300;
+    const double log_n = std::log(std::max(1.0, total));
+    for (int i = 0; i < count && (pick < 0 || visits[pick] > 0); ++i) {
+      const double score = visits[i] == 0 ? 1e9 : -sums[i] / visits[i] + params.exploration_c * std::sqrt(log_n / visits[i]);
+      if (score > best) best = score, pick = i;
+    }
+    decode_choice(h, ws, summarized, static_cast<std::uint64_t>(pick));
+    const std::uint64_t hash = game.move_hash(ws.move);
+    std::uint32_t c = find_child(h, hash);
+    if (c == kNullNode) c = expand_drawn(w, h, ws, summarized);
+    if (c == kNullNode) return node(h).first_child.load(std::memory_order_acquire) == kNullNode ? kNullNode : best_child(h, true);
+    key = sim_mix(ctx, hash);
+    return c;
+  }
+
   // The tree policy at `h` (its state in ws.state): an existing or new child, or kNullNode.
   // `below_root`: h is not the root of the search.
   std::uint32_t select(int w, std::uint32_t h, Worker& ws, bool below_root) noexcept {
@@ -384,14 +477,22 @@ struct Mctscd<G>::Impl {
     std::uint32_t h = root;
     game.load_state(data(h).state(), ws.state);
     const int vl = tree_mode ? params.virtual_loss : 0;
+    std::uint64_t sim_ctx = 0x243F6A8885A308D3ull * (static_cast<std::uint64_t>(tree_mode ? 0 : w) + 1);
     for (;;) {
+      ws.sim_key[len] = 0;
       ws.path[len++] = h;
       Node& n = node(h);
       if (vl) n.vloss.fetch_add(vl, std::memory_order_relaxed);
       if (n.player == Player::kNone || len >= kMaxPath) break;
       if (params.max_depth > 0 && n.depth >= params.max_depth) break;
       if (h != root && n.visits.load(std::memory_order_relaxed) == 0) break;
-      const std::uint32_t c = select(w, h, ws, h != root);
+      std::uint32_t c;
+      if (params.simultaneous_opponent && h != root && n.player == Player::kMin && game.frame(ws.state) == root_frame) {
+        c = select_simultaneous(w, h, ws, sim_ctx, ws.sim_key[len - 1]);
+        if (ws.sim_key[len - 1] != 0) sim_ctx = ws.sim_key[len - 1];
+      } else {
+        c = select(w, h, ws, h != root);
+      }
       if (c == kNullNode) break;
       h = c;
       game.load_state(data(h).state(), ws.state);
@@ -408,8 +509,15 @@ struct Mctscd<G>::Impl {
       }
       if (vl) n.vloss.fetch_sub(vl, std::memory_order_relaxed);
     }
+    if (done && params.simultaneous_opponent)
+      for (int i = 0; i < len; ++i)
+        if (ws.sim_key[i] != 0)
+          if (SimEntry* e = sim_find(ws.sim_key[i], true)) {
+            e->visits.fetch_add(1, std::memory_order_relaxed);
+            e->value_sum.fetch_add(value, std::memory_order_relaxed);
+          }
     if (done && params.minimax_weight > 0)
-      for (int i = len - 1; i >= 0; --i) back_up_minimax(ws.path[i]);
+      for (int i = len - 1; i >= 0; --i) back_up_minimax(ws.path[i], ws.sim_key[i] != 0);
     return done;
   }
 
@@ -838,6 +946,10 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   const int trees = tree_mode ? 1 : n;
   result.stats.reused_nodes = im.prepare_trees(w0.state, root_player, trees, tree_mode);
   const int depth_base = im.roots[0] != kNullNode ? im.node(im.roots[0]).depth : 0;  // depth counts from the root
+  if (params_.simultaneous_opponent) {
+    if (!im.sim) im.sim = std::make_unique<typename Impl::SimEntry[]>(std::size_t{1} << Impl::kSimBits);
+    im.clear_sim();
+  }
   // 3. The iterations, on every worker until the stopper says stop.
   im.run_workers(trees, executor);
   // 4. The root children merged over the trees; the chosen move and its principal line.

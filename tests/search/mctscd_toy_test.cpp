@@ -430,6 +430,40 @@ TEST(MctscdToy, ABlindOpponentAnswersTheRootFramesPicksWithItsPolicy) {
   EXPECT_NEAR(mean_of(searched, 1), -1.0, 1e-6);
 }
 
+// Matching pennies at the root's frame: kMax picks 1 or 2, kMin replies 1 or 2 and wins (-1)
+// when it matches, else loses (+1). A tree that shows kMin our pick refutes either (-1); searched
+// as simultaneous (simultaneous_opponent), kMin's replies share their statistics over both of
+// our picks, neither reply can be the answer to one pick, and each pick is worth about 0.
+TEST(MctscdToy, ASimultaneousOpponentCannotAnswerAPickItDoesNotSee) {
+  test::TwoPickRules r;
+  r.options[0] = 2;
+  r.options[1] = 2;
+  r.second = Player::kMin;
+  r.value[0][0] = r.value[1][1] = -1.0;
+  r.value[0][1] = r.value[1][0] = 1.0;
+  const test::TwoPickGame g(r);
+  InlineExecutor ex;
+  MctscdParams p = toy_params();
+  p.pw_c = 100;
+  p.minimax_weight = 1.0;
+  p.minimax_visits = 1;
+  auto mean_of = [&](const MctscdResult<test::TwoPickGame>& res, std::uint8_t pick) {
+    for (int k = 0; k < res.n_children; ++k)
+      if (res.children[k].move_hash == g.move_hash(test::TwoPickMove{pick})) return res.children[k].mean;
+    return 99.0;
+  };
+  const auto seen = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(400), ex);
+  EXPECT_NEAR(mean_of(seen, 1), -1.0, 1e-6);
+  EXPECT_NEAR(mean_of(seen, 2), -1.0, 1e-6);
+  p.simultaneous_opponent = true;
+  const auto simultaneous = Mctscd<test::TwoPickGame>(g, p).search(test::TwoPickState{}, SearchBudget::capped(400), ex);
+  ASSERT_TRUE(simultaneous.has_move);
+  for (const std::uint8_t pick : {1, 2}) {
+    EXPECT_GT(mean_of(simultaneous, pick), -0.6) << "pick " << int{pick};
+    EXPECT_LT(mean_of(simultaneous, pick), 0.6) << "pick " << int{pick};
+  }
+}
+
 // Two moves 0.1 apart, each followed by a die (the playout's draw among eight) worth up to
 // 0.8 either way: the dice hide the move from a few playouts unless siblings share them.
 test::TwoPickRules dice_rules() {

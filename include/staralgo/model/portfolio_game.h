@@ -132,6 +132,11 @@ class PortfolioGame {
   void moves(const State& s, Player p, Moves& out) const noexcept;
   std::uint64_t move_count(const Moves& m) const noexcept { return static_cast<std::uint64_t>(m.n); }
   void decode(const Moves& m, std::uint64_t i, Move& out) const noexcept;
+  /// Choice i of a summary (i < c.n), as decode() gives it from the moves summarized.
+  void decode(const ChoiceSummary& c, std::uint64_t i, Move& out) const noexcept {
+    out.pick = static_cast<std::uint8_t>(i);
+    out.option = c.option[i];
+  }
   void sample_uniform(const Moves& m, Rng& rng, Move& out) const noexcept;
   /// Keeps the squad's script with probability `keep`, else draws uniformly.
   void sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept;

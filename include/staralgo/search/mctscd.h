@@ -98,6 +98,11 @@ struct MctscdParams {
   /// as if it saw them) follow the game's policy instead of the tree policy: the opponent is
   /// not given our simultaneous choice to answer. Later decisions are searched as usual.
   bool blind_opponent = false;
+  /// The opponent's decisions at the root's frame are searched as simultaneous with ours
+  /// (decoupled UCT): UCB1 over statistics of each of its choices shared by every line of our
+  /// choices there, and backed up as means, not minima, since it cannot see what it would
+  /// punish. Later decisions are searched as usual.
+  bool simultaneous_opponent = false;
   /// Minimax backups (0: off): a node also keeps the minimax of its children's backed-up values
   /// (max where kMax decides, min where kMin does; its mean while no child has minimax_visits),
   /// and the tree policy, the final choice and the root means read
