@@ -343,8 +343,8 @@ struct Mctscd<G>::Impl {
     return expand(w, h, ws);
   }
 
-  // The choice i of the choices choices_at() gave, into ws.move; false when it cannot be read
-  // from a summary (then ws.moves is computed and `summarized` cleared).
+  // The choice i of the choices choices_at() gave, into ws.move. A game whose summaries cannot
+  // be decoded by index has its moves computed instead, and `summarized` is cleared.
   void decode_choice(std::uint32_t h, Worker& ws, bool& summarized, std::uint64_t i) noexcept {
     if constexpr (kSummaries) {
       if (summarized) {
@@ -879,6 +879,7 @@ Mctscd<G>::Mctscd(const G& game, MctscdParams params) : game_(&game), params_(pa
   params_.validate();
   impl_ = std::make_unique<Impl>(*game_, params_);
   impl_->ensure_workers(std::min(params_.threads, Impl::kMaxWorkers));
+  if (params_.simultaneous_opponent) impl_->sim = std::make_unique<typename Impl::SimEntry[]>(std::size_t{1} << Impl::kSimBits);
 }
 
 template <class G>
@@ -946,10 +947,7 @@ MctscdResult<G> Mctscd<G>::search(const typename G::State& root_state, const Sea
   const int trees = tree_mode ? 1 : n;
   result.stats.reused_nodes = im.prepare_trees(w0.state, root_player, trees, tree_mode);
   const int depth_base = im.roots[0] != kNullNode ? im.node(im.roots[0]).depth : 0;  // depth counts from the root
-  if (params_.simultaneous_opponent) {
-    if (!im.sim) im.sim = std::make_unique<typename Impl::SimEntry[]>(std::size_t{1} << Impl::kSimBits);
-    im.clear_sim();
-  }
+  if (params_.simultaneous_opponent) im.clear_sim();  // allocated with the engine (no allocation here)
   // 3. The iterations, on every worker until the stopper says stop.
   im.run_workers(trees, executor);
   // 4. The root children merged over the trees; the chosen move and its principal line.

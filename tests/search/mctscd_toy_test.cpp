@@ -464,6 +464,29 @@ TEST(MctscdToy, ASimultaneousOpponentCannotAnswerAPickItDoesNotSee) {
   }
 }
 
+// Both opponent-at-the-root-frame keys in both parallel modes (run under TSan in CI): the shared
+// statistics of simultaneous_opponent are written by two workers of one tree at once.
+TEST(MctscdToy, TheRootFrameOpponentKeysRunInParallel) {
+  const ToyGame g;
+  auto ex = sched::make_executor(2);
+  for (const ParallelMode mode : {ParallelMode::kRoot, ParallelMode::kTree})
+    for (const bool simultaneous : {false, true}) {
+      MctscdParams p = toy_params();
+      p.threads = 2;
+      p.parallel = mode;
+      p.simultaneous_opponent = simultaneous;
+      p.blind_opponent = !simultaneous;
+      p.minimax_weight = 0.5;
+      Mctscd<ToyGame> mcts(g, p);
+      const auto r = mcts.search(pile(12), SearchBudget::capped(4000), *ex);
+      EXPECT_TRUE(r.has_move);
+      EXPECT_GE(r.stats.iterations, 3990u);
+      std::uint64_t visits = 0;
+      for (int k = 0; k < r.n_children; ++k) visits += r.children[k].visits;
+      EXPECT_GT(visits, 3000u) << "simultaneous " << simultaneous;
+    }
+}
+
 // Two moves 0.1 apart, each followed by a die (the playout's draw among eight) worth up to
 // 0.8 either way: the dice hide the move from a few playouts unless siblings share them.
 test::TwoPickRules dice_rules() {
