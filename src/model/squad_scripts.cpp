@@ -67,28 +67,28 @@ struct ScriptPortfolio::Situation {
   mutable std::int8_t hurt[kMaxGroups];  ///< -1 unknown, else 0 / 1
   mutable double ratio[kMaxGroups];      ///< NaN unknown
   /// The reachable entries in increasing (distance from the squad, region id), when options()
-  /// asks every script's goal of one squad (n_near < 0: not built, goal_of scans). A nearest
+  /// asks every script's goal of one squad (n_by_distance < 0: not built, goal_of scans). A nearest
   /// query is then the first accepted entry of this list instead of a pass over all of them.
-  std::uint8_t near[kMaxGroups];
-  int n_near = -1;
+  std::uint8_t by_distance[kMaxGroups];
+  int n_by_distance = -1;
 
   void order_by_distance(const float* from_here) noexcept {
     // Insertion sort on (distance, region) keys kept beside the list: the lists are short (the
     // regions that hold a group), and a key compare is one load.
     float key_d[kMaxGroups];
-    n_near = 0;
+    n_by_distance = 0;
     for (int k = 0; k < n; ++k) {
       const float d = from_here[region[k]];
       if (!(d < kUnreachable)) continue;
-      int at = n_near++;
+      int at = n_by_distance++;
       for (; at > 0; --at) {
         const float dj = key_d[at - 1];
-        if (dj < d || (dj == d && region[near[at - 1]] < region[k])) break;
+        if (dj < d || (dj == d && region[by_distance[at - 1]] < region[k])) break;
         key_d[at] = dj;
-        near[at] = near[at - 1];
+        by_distance[at] = by_distance[at - 1];
       }
       key_d[at] = d;
-      near[at] = static_cast<std::uint8_t>(k);
+      by_distance[at] = static_cast<std::uint8_t>(k);
     }
   }
 };
@@ -96,7 +96,7 @@ struct ScriptPortfolio::Situation {
 void ScriptPortfolio::situation(const GameState& s, Player p, Situation& out) const noexcept {
   out.player = p;
   out.n = 0;
-  out.n_near = -1;
+  out.n_by_distance = -1;
   // Region -> entry through a small open-addressed table (at most kMaxGroups regions, so it is
   // at most half full): a linear search of the entries per group was 3 % of a search's
   // instructions.
@@ -219,9 +219,9 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
   // The distance test comes first: `accept` may cost a strength ratio (memoised in `sit`, so
   // asking it only of regions that would win on distance changes no answer).
   auto nearest = [&](auto&& accept) {
-    if (sit.n_near >= 0) {
-      for (int i = 0; i < sit.n_near; ++i)
-        if (accept(sit.near[i])) return sit.region[sit.near[i]];
+    if (sit.n_by_distance >= 0) {
+      for (int i = 0; i < sit.n_by_distance; ++i)
+        if (accept(sit.by_distance[i])) return sit.region[sit.by_distance[i]];
       return kNoRegion;
     }
     RegionId best = kNoRegion;

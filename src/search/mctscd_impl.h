@@ -390,26 +390,25 @@ struct Mctscd<G>::Impl {
     const std::uint64_t hash = game.move_hash(ws.move);
     std::uint32_t c = find_child(h, hash);
     if (c == kNullNode) c = expand_drawn(w, h, ws, summarized);
-    if (c == kNullNode) return node(h).first_child.load(std::memory_order_acquire) == kNullNode ? kNullNode : best_child(h, true);
+    if (c == kNullNode) return node(h).first_child.load(std::memory_order_acquire) == kNullNode ? kNullNode : best_child(h, true);  // the arena is full
     key = sim_mix(ctx, hash);
     return c;
   }
 
+  // blind_opponent at one of the opponent's decisions at the root's frame: its policy's move
+  // (its own script, for a game of scripts), not its best answer to ours.
+  std::uint32_t select_by_policy(int w, std::uint32_t h, Worker& ws) noexcept {
+    const bool summarized = choices_at(h, Player::kMin, ws);
+    draw(ws, summarized, Draw::kPolicy);
+    if (const std::uint32_t c = find_child(h, game.move_hash(ws.move)); c != kNullNode) return c;
+    if (const std::uint32_t c = expand_drawn(w, h, ws, summarized); c != kNullNode) return c;
+    return node(h).first_child.load(std::memory_order_acquire) == kNullNode ? kNullNode : best_child(h, true);  // the arena is full
+  }
+
   // The tree policy at `h` (its state in ws.state): an existing or new child, or kNullNode.
-  // `below_root`: h is not the root of the search.
-  std::uint32_t select(int w, std::uint32_t h, Worker& ws, bool below_root) noexcept {
+  std::uint32_t select(int w, std::uint32_t h, Worker& ws) noexcept {
     Node& n = node(h);
     const std::uint32_t first = n.first_child.load(std::memory_order_acquire);
-    if (params.blind_opponent && below_root && n.player == Player::kMin && game.frame(ws.state) == root_frame) {
-      // The opponent's decisions at the root's frame come after ours only because the search
-      // takes turns; in the game both are made at once, so the opponent does not see ours. It
-      // takes its policy's move (its own script, for a game of scripts), not its best answer.
-      const bool summarized = choices_at(h, n.player, ws);
-      draw(ws, summarized, Draw::kPolicy);
-      if (const std::uint32_t c = find_child(h, game.move_hash(ws.move)); c != kNullNode) return c;
-      if (const std::uint32_t c = expand_drawn(w, h, ws, summarized); c != kNullNode) return c;
-      return first == kNullNode ? kNullNode : best_child(h, true);  // the arena is full
-    }
     switch (params.tree_policy) {
       case TreePolicy::kInformedEpsilonGreedy:
       case TreePolicy::kEpsilonGreedy: {
@@ -486,12 +485,19 @@ struct Mctscd<G>::Impl {
       if (n.player == Player::kNone || len >= kMaxPath) break;
       if (params.max_depth > 0 && n.depth >= params.max_depth) break;
       if (h != root && n.visits.load(std::memory_order_relaxed) == 0) break;
+      // The opponent's decisions at the root's frame come after ours only because the tree
+      // takes turns; in the game both are made at once, and the opponent does not see ours
+      // (blind_opponent and simultaneous_opponent, which exclude each other).
+      const bool opponent_at_root_frame = (params.blind_opponent || params.simultaneous_opponent) && h != root &&
+                                          n.player == Player::kMin && game.frame(ws.state) == root_frame;
       std::uint32_t c;
-      if (params.simultaneous_opponent && h != root && n.player == Player::kMin && game.frame(ws.state) == root_frame) {
+      if (opponent_at_root_frame && params.simultaneous_opponent) {
         c = select_simultaneous(w, h, ws, sim_ctx, ws.sim_key[len - 1]);
         if (ws.sim_key[len - 1] != 0) sim_ctx = ws.sim_key[len - 1];
+      } else if (opponent_at_root_frame) {
+        c = select_by_policy(w, h, ws);
       } else {
-        c = select(w, h, ws, h != root);
+        c = select(w, h, ws);
       }
       if (c == kNullNode) break;
       h = c;

@@ -39,6 +39,8 @@ void MctscdParams::validate() const {
   if (deepen_max_frames < 1 || deepen_max_frames > 86400) bad("deepen_max_frames", deepen_max_frames, "must be in 1..86400");
   if (memory_cap_bytes < (std::size_t{1} << 20)) bad("memory_cap_bytes", memory_cap_bytes, "must be at least 1 MiB");
   if (reuse_max_age < 0) bad("reuse_max_age", reuse_max_age, "must be >= 0 (0: no bound)");
+  if (blind_opponent && simultaneous_opponent)
+    bad("simultaneous_opponent", simultaneous_opponent, "excludes blind_opponent (two models of the same decisions)");
 }
 
 }  // namespace staralgo::search

@@ -485,6 +485,9 @@ TEST(MctscdToy, TheRootFrameOpponentKeysRunInParallel) {
       for (int k = 0; k < r.n_children; ++k) visits += r.children[k].visits;
       EXPECT_GT(visits, 3000u) << "simultaneous " << simultaneous;
     }
+  MctscdParams both = toy_params();
+  both.blind_opponent = both.simultaneous_opponent = true;
+  EXPECT_THROW(both.validate(), InvalidArgument);
 }
 
 // Two moves 0.1 apart, each followed by a die (the playout's draw among eight) worth up to

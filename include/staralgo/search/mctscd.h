@@ -101,7 +101,7 @@ struct MctscdParams {
   /// The opponent's decisions at the root's frame are searched as simultaneous with ours
   /// (decoupled UCT): UCB1 over statistics of each of its choices shared by every line of our
   /// choices there, and backed up as means, not minima, since it cannot see what it would
-  /// punish. Later decisions are searched as usual.
+  /// punish. Later decisions are searched as usual. Excludes blind_opponent.
   bool simultaneous_opponent = false;
   /// Minimax backups (0: off): a node also keeps the minimax of its children's backed-up values
   /// (max where kMax decides, min where kMin does; its mean while no child has minimax_visits),
