@@ -74,6 +74,7 @@ endif()
 
 # ---- planner: the bot-facing API, algorithm registry, scenarios and matches -------------------
 add_library(staralgo_planner STATIC
+  planner/opponent_watch.cpp
   planner/root_state.cpp
   planner/algorithm_registry.cpp
   planner/strategy.cpp

@@ -36,7 +36,7 @@ staralgo_test(search_tests SOURCES search/mctscd_toy_test.cpp search/naive_mc_te
 # The BWEM/BWAPI adapter against stand-ins that declare only what it calls.
 staralgo_test(bwapi_adapter_tests SOURCES bwapi/bwem_adapter_test.cpp LIBS staralgo::planner)
 target_include_directories(bwapi_adapter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bwapi/standins)
-staralgo_test(planner_tests SOURCES planner/planner_test.cpp planner/scenario_test.cpp planner/match_test.cpp planner/match_stats_test.cpp planner/pictures_test.cpp planner/hostile_input_test.cpp search/rts_search_test.cpp
+staralgo_test(planner_tests SOURCES planner/planner_test.cpp planner/opponent_watch_test.cpp planner/scenario_test.cpp planner/match_test.cpp planner/match_stats_test.cpp planner/pictures_test.cpp planner/hostile_input_test.cpp search/rts_search_test.cpp
   LIBS staralgo::planner staralgo::mapping LABEL "unit;parallel")
 
 # The fuzz targets' seed and regression corpora, replayed (tests/fuzz).

@@ -33,6 +33,17 @@ struct Settings {
   /// One search per squad with its share of the budget (true), or one search whose principal
   /// line decides the squads (false).
   bool per_squad = false;
+  /// Over scripts: the opponent's decisions at the root's frame follow its policy (as
+  /// `blind`) while the planner has not yet seen it move a squad in this game
+  /// (OpponentHistory::seen_moving), and are searched as answers to ours from then on. A tree
+  /// that lets an opponent answer our simultaneous choice is a worst case worth assuming of a
+  /// searcher; of an opponent that has never left its positions it makes every advance look
+  /// punished by a counter-attack that does not come. On since 2026-12-24 (fifteenth
+  /// session; all 33 mirrors, seed 7): against hold at equal iterations 0.838 against 0.725,
+  /// simulate-retreat 0.848 against 0.831, attack-nearest 0.982 against 0.965, Negamax 0.649
+  /// against 0.626, the default without it 0.490 head to head, and 20 ms against 5 ms 0.583
+  /// against 0.545 (docs/results.md).
+  bool blind_while_passive = true;
   /// Unset: UCB1 over scripts (the informed prior exists only over orders), engine's over orders.
   std::optional<search::TreePolicy> tree_policy;
   /// Unset: 720 frames (30 s) over scripts, engine's 2,880 over orders. Scripts reach their
@@ -153,6 +164,8 @@ const ParamSchema<Settings>& schema() {
            [](Settings& x) -> auto& { return x.engine.reuse_frozen; });
     t.flag("simultaneous", "the opponent's decisions at the root's frame are searched with statistics shared across our choices there (decoupled UCT), not as answers to them",
            [](Settings& x) -> auto& { return x.engine.simultaneous_opponent; });
+    t.flag("passive", "scripts: the opponent's decisions at the root's frame follow its policy (as blind=1) until the planner has seen it move a squad in this game",
+           [](Settings& x) -> auto& { return x.blind_while_passive; });
     t.flag("blind", "the opponent's decisions at the root's frame follow the playout policy (its own script), not its best answer to ours",
            [](Settings& x) -> auto& { return x.engine.blind_opponent; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
@@ -199,7 +212,11 @@ class PortfolioMctscdStrategy final : public Strategy {
       : game_(c.game.model(), c.eval, st.portfolio), engine_(game_, p), stability_(st.portfolio.stability),
         stability_margin_(st.portfolio.stability_margin),
         infer_(st.portfolio.infer_opponent), per_squad_(st.per_squad), min_line_visits_(static_cast<std::uint64_t>(st.line_visits)),
-        line_stability_(st.line_stability), kept_line_(st.kept_line), ponder_(st.ponder && p.reuse_tree && !st.per_squad) {}
+        line_stability_(st.line_stability), kept_line_(st.kept_line), ponder_(st.ponder && p.reuse_tree && !st.per_squad),
+        blind_(p.blind_opponent), blind_while_passive_(st.blind_while_passive) {}
+  void observed(const OpponentHistory& history) noexcept override {
+    if (blind_while_passive_) engine_.set_blind_opponent(blind_ || !history.seen_moving);
+  }
   search::SearchStats ponder(const model::GameState& root, const SearchBudget& budget, Executor& executor) noexcept override {
     if (!ponder_) return {};
     model::GameState start = root;
@@ -336,6 +353,8 @@ class PortfolioMctscdStrategy final : public Strategy {
   bool line_stability_;
   bool kept_line_;
   bool ponder_;
+  bool blind_;  // blind_opponent as configured
+  bool blind_while_passive_;
 };
 
 // The root's joint decision by NaiveMC: every squad at the root frame at once. Plan stability
@@ -386,6 +405,8 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
   p.threads = c.config.threads;
   p.seed = c.config.seed;
   const bool scripts = st.actions == ActionSpace::kScripts;
+  if (st.blind_while_passive && p.simultaneous_opponent)
+    throw InvalidArgument("mctscd: key 'passive' excludes 'simultaneous' (two models of the opponent's decisions at the root's frame)");
   p.tree_policy = st.tree_policy.value_or(scripts ? search::TreePolicy::kUcb1 : p.tree_policy);
   p.horizon_frames = st.horizon.value_or(scripts ? Frame{720} : p.horizon_frames);
   p.minimax_weight = st.minimax.value_or(scripts ? 0.5 : p.minimax_weight);

@@ -76,6 +76,8 @@ struct Planner::Impl {
     std::uint8_t script = 0;
   };
   std::vector<Remembered> remembered;
+  // Whether the enemy has been seen on the move in this game (MCTSCD's passive-opponent model).
+  OpponentWatch opponents;
 
   void recall_scripts(RootState& root) const {
     if (remembered.empty()) return;
@@ -142,11 +144,14 @@ struct Planner::Impl {
     strategy = algorithm->make(StrategyContext{*game, eval, run, spec});
   }
 
-  RootState observe(const Snapshot& s) {
+  // `record`: the observation joins the game's history of the enemy (plan and the async
+  // calls); prepare() and the public observe() only read it, so that neither changes a plan.
+  RootState observe(const Snapshot& s, bool record = true) {
     std::vector<model::Reinforcement> prod = production_of(s, catalog, graph, locate);
     ensure_model({s.own_upgrades, s.enemy_upgrades}, prod);
     RootState r = build_root(s, *model, locate);
     r.production = std::move(prod);
+    r.opponent = record ? opponents.observe(r.state) : opponents.history();
     return r;
   }
 
@@ -224,6 +229,7 @@ struct Planner::Impl {
         }
         if (testing_fail_next_slice().exchange(false)) throw Error("injected worker failure (planner::testing)");
         const std::int64_t t0 = now_ns();
+        strategy->observed(root.opponent);
         strategy->decide(root.state, SearchBudget::millis(slice), *executor, *d);
         Plan p = make_plan(root, *d);
         if (d->has_move) remember_scripts(root, *d, p.orders);
@@ -261,6 +267,7 @@ Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
   const std::int64_t t0 = now_ns();
   RootState root = im.observe(snapshot);
   im.recall_scripts(root);
+  im.strategy->observed(root.opponent);
   if (root.state.has_ready(Player::kMax) && !im.model->terminal(root.state)) {
     im.strategy->decide(root.state, budget, *im.executor, im.decision);
   } else {
@@ -280,12 +287,13 @@ Plan Planner::plan(const Snapshot& snapshot, const SearchBudget& budget) {
 void Planner::prepare(const Snapshot& snapshot) {
   Impl& im = *impl_;
   if (im.running) throw InvalidArgument("Planner::prepare: a background search is running (call collect() first)");
-  const RootState root = im.observe(snapshot);
+  const RootState root = im.observe(snapshot, /*record=*/false);
   if (!root.state.has_ready(Player::kMax) || im.model->terminal(root.state)) return;
   // Enough iterations to touch the arenas' first blocks and the fights near the root: 1.2 ms
   // on fightingspirit-mid, 3.5 ms on 8 squads a side (bench/call_loop.py).
   constexpr std::uint64_t kWarmIterations = 64;
   auto d = std::make_unique<Decision>();
+  im.strategy->observed(root.opponent);
   im.strategy->decide(root.state, SearchBudget::capped(kWarmIterations), *im.executor, *d);
   // Forget the warm-up search (its tree, its random draws); the fight memo's entries stay, as
   // they change no result (Planner.TheFightMemoChangesNoPlan).
@@ -355,7 +363,7 @@ Plan Planner::collect() {
 
 model::GameState Planner::observe(const Snapshot& snapshot) {
   if (impl_->running) throw InvalidArgument("Planner::observe: a background search is running");
-  return impl_->observe(snapshot).state;
+  return impl_->observe(snapshot, /*record=*/false).state;
 }
 
 void Planner::set_region_locator(std::function<RegionId(Position)> locate) {

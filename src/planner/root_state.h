@@ -9,6 +9,7 @@
 
 #include "staralgo/model/action_generator.h"
 #include "staralgo/model/forward_model.h"
+#include "opponent_watch.h"
 #include "staralgo/planner/plan.h"
 #include "staralgo/planner/snapshot.h"
 
@@ -32,6 +33,7 @@ struct RootState {
   std::vector<SquadLink> squads;  ///< in snapshot order
   int ignored_units = 0;
   std::vector<model::Reinforcement> production;  ///< the snapshot's, validated
+  OpponentHistory opponent;  ///< what the planner had seen of the enemy up to this root (set by the planner)
 };
 
 /// Validates `snapshot` and builds the root. Throws InvalidArgument naming the bad field, or

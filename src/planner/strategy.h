@@ -18,6 +18,7 @@
 #include "staralgo/model/rts_game.h"
 #include "staralgo/planner/algorithm_spec.h"
 #include "staralgo/planner/planner.h"
+#include "opponent_watch.h"
 
 namespace staralgo::planner {
 
@@ -50,6 +51,10 @@ class Strategy {
   virtual ~Strategy() = default;
   /// Decides at `root` (a normalised kMax decision) within `budget`. Never throws.
   virtual void decide(const model::GameState& root, const SearchBudget& budget, Executor& executor, Decision& out) noexcept = 0;
+  /// Called before each decide() and ponder() with what the planner has seen of the opponent
+  /// in this game up to that root (a strategy is rebuilt when the rules change; the history
+  /// is the planner's). Never throws.
+  virtual void observed(const OpponentHistory& history) noexcept { (void)history; }
   /// Called instead of decide() when kMax has nothing to decide at `root` (every group is
   /// under way): a strategy that keeps its tree between calls may spend the budget searching
   /// ahead, so that the call where a squad is next free starts from a grown tree. Returns what

@@ -495,8 +495,11 @@ TEST(Planner, AFailureInsideTheWorkerSurfacesOnTheNextCall) {
 
 TEST(Planner, TheMemoryCapHoldsForAllWorkersTogether) {
   // Each worker used to take at least 1 MiB, so memory_mb=1 with 2 workers used 2 MiB.
+  // passive=0: this enemy never moves, and a passive one's root-frame decisions follow its
+  // script (one child a node), a tree too narrow to fill 1 MiB in 20,000 iterations.
   for (int threads : {1, 2}) {
-    Planner p(test::grid_graph(), make_config([&](PlannerConfig& c) { c.algorithm = "mctscd:memory_mb=1,reuse=false"; c.threads = threads; }));
+    Planner p(test::grid_graph(),
+              make_config([&](PlannerConfig& c) { c.algorithm = "mctscd:memory_mb=1,reuse=false,passive=0"; c.threads = threads; }));
     const Plan plan = p.plan(skirmish(), SearchBudget::capped(20000));
     EXPECT_LE(plan.stats.arena_bytes, std::size_t{1} << 20) << threads << " workers";
     EXPECT_TRUE(plan.stats.memory_capped) << threads << " workers";

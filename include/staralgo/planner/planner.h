@@ -16,6 +16,11 @@
 // search on a background thread while the bot's frame returns. Exceptions never escape a worker:
 // they are kept and rethrown by the next call. Nothing here throws from the search hot path; the
 // API boundary throws staralgo::InvalidArgument for bad snapshots or configurations.
+//
+// Memory across calls: a Planner remembers the scripts its last plan gave (plan stability) and
+// whether it has seen the enemy move a squad in this game (MCTSCD's `passive` opponent model).
+// Use one Planner per game (a snapshot at an earlier frame than the last starts the enemy's
+// history again; the remembered scripts are matched by squad and place as always).
 #pragma once
 
 #include <functional>
@@ -79,8 +84,8 @@ class Planner {
   /// onStart, or the first frame with an army): builds the forward model for its upgrades and
   /// production and warms the search — its arenas, the fight memo — with a 64-iteration search
   /// that it then forgets (1–5 ms on the bundled scenarios, docs/benchmarks.md). The next
-  /// plan() spends its budget searching instead. Leaves no tree and no remembered scripts: a
-  /// capped plan() after it gives the same plan as without it. Throws like plan(). Not while
+  /// plan() spends its budget searching instead. Leaves no tree, no remembered scripts and no
+  /// record of the enemy: a capped plan() after it gives the same plan as without it. Throws like plan(). Not while
   /// async runs.
   void prepare(const Snapshot& snapshot);
 

@@ -211,6 +211,12 @@ class Mctscd {
   /// Drops every tree (the next search starts fresh).
   void clear() noexcept;
   const MctscdParams& params() const noexcept { return params_; }
+  /// blind_opponent for the searches from the next one on, for a caller whose model of the
+  /// opponent follows what it has observed (the planner's passive-opponent rule). No effect
+  /// with simultaneous_opponent, which excludes it.
+  void set_blind_opponent(bool on) noexcept {
+    if (!params_.simultaneous_opponent) params_.blind_opponent = on;
+  }
 
  private:
   struct Impl;
