@@ -164,7 +164,7 @@ const ParamSchema<Settings>& schema() {
            [](Settings& x) -> auto& { return x.engine.reuse_frozen; });
     t.flag("simultaneous", "the opponent's decisions at the root's frame are searched with statistics shared across our choices there (decoupled UCT), not as answers to them",
            [](Settings& x) -> auto& { return x.engine.simultaneous_opponent; });
-    t.flag("passive", "scripts: the opponent's decisions at the root's frame follow its policy (as blind=1) until the planner has seen it move a squad in this game",
+    t.flag("passive", "scripts: the opponent's decisions at the root's frame follow its policy (as blind=1) until the planner has seen it move a squad in this game (off with simultaneous=1)",
            [](Settings& x) -> auto& { return x.blind_while_passive; });
     t.flag("blind", "the opponent's decisions at the root's frame follow the playout policy (its own script), not its best answer to ours",
            [](Settings& x) -> auto& { return x.engine.blind_opponent; });
@@ -405,8 +405,14 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
   p.threads = c.config.threads;
   p.seed = c.config.seed;
   const bool scripts = st.actions == ActionSpace::kScripts;
-  if (st.blind_while_passive && p.simultaneous_opponent)
-    throw InvalidArgument("mctscd: key 'passive' excludes 'simultaneous' (two models of the opponent's decisions at the root's frame)");
+  if (st.blind_while_passive && p.simultaneous_opponent) {
+    // The two model the same decisions. Asked for both: a named error; passive only by default:
+    // simultaneous=1 replaces it.
+    for (const SpecSetting& v : c.spec.settings)
+      if (v.key == "passive")
+        throw InvalidArgument("mctscd: key 'passive' excludes 'simultaneous' (two models of the opponent's decisions at the root's frame)");
+    st.blind_while_passive = false;
+  }
   p.tree_policy = st.tree_policy.value_or(scripts ? search::TreePolicy::kUcb1 : p.tree_policy);
   p.horizon_frames = st.horizon.value_or(scripts ? Frame{720} : p.horizon_frames);
   p.minimax_weight = st.minimax.value_or(scripts ? 0.5 : p.minimax_weight);

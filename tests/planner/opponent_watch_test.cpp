@@ -148,6 +148,15 @@ TEST(PassiveOpponent, PrepareAndObserveDoNotRecordTheEnemy) {
 }
 
 TEST(PassiveOpponent, ExcludesTheSimultaneousModelWithANamedError) {
+  // By default passive gives way: simultaneous=1 alone is the simultaneous model.
+  PlannerConfig plain;
+  plain.algorithm = "mctscd:simultaneous=1";
+  plain.seed = 5;
+  Planner simultaneous(test::grid_graph(), plain);
+  const Plan p = simultaneous.plan(skirmish(1000), SearchBudget::capped(400));
+  EXPECT_EQ(p.orders.size(), 3u);
+  expect_same(p, plan_with("mctscd:simultaneous=1,passive=0", {skirmish(1000)}), "simultaneous=1 alone");
+  // Asked for both: a named error.
   PlannerConfig cfg;
   cfg.algorithm = "mctscd:passive=1,simultaneous=1";
   try {
