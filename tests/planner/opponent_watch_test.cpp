@@ -12,8 +12,6 @@
 namespace staralgo::planner {
 namespace {
 
-using test_util::squad;
-using test_util::unit;
 
 model::Group enemy(RegionId region, model::Order order = model::Order::kIdle, bool building = false) {
   model::Group g;
@@ -73,19 +71,7 @@ TEST(OpponentWatch, AnEarlierFrameStartsANewGame) {
   EXPECT_FALSE(w.observe(state(48, {enemy(7)})).seen_moving);
 }
 
-// The skirmish of planner_test.cpp: the enemy holds (Zealots in 5, Dragoons in 10, a Nexus in 15).
-Snapshot skirmish(Frame frame) {
-  Snapshot s;
-  s.frame = frame;
-  s.squads.push_back(squad(7, {unit("Terran_Marine", 10, 1), unit("Terran_Medic", 2, 1)}));
-  s.squads.push_back(squad(3, {unit("Terran_Vulture", 4, 5)}));
-  s.squads.push_back(squad(9, {unit("Terran_Wraith", 2, 0)}));
-  s.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
-  s.enemies.push_back(unit("Protoss_Zealot", 4, 5));
-  s.enemies.push_back(unit("Protoss_Dragoon", 3, 10));
-  s.enemies.push_back(unit("Protoss_Nexus", 1, 15));
-  return s;
-}
+using test_util::skirmish;  // the enemy holds: Zealots in 5, Dragoons in 10, a Nexus in 15
 
 // The same, with the Dragoons seen walking from 10 to 11.
 Snapshot skirmish_dragoons_moving(Frame frame) {

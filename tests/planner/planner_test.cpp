@@ -24,19 +24,7 @@ using test_util::make_config;
 using test_util::squad;
 using test_util::unit;
 
-// Terran at the top-left of the 4x4 grid, Protoss at the bottom-right, a skirmish in between.
-Snapshot skirmish() {
-  Snapshot s;
-  s.frame = 1000;
-  s.squads.push_back(squad(7, {unit("Terran_Marine", 10, 1), unit("Terran_Medic", 2, 1)}));
-  s.squads.push_back(squad(3, {unit("Terran_Vulture", 4, 5)}));
-  s.squads.push_back(squad(9, {unit("Terran_Wraith", 2, 0)}));
-  s.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
-  s.enemies.push_back(unit("Protoss_Zealot", 4, 5));
-  s.enemies.push_back(unit("Protoss_Dragoon", 3, 10));
-  s.enemies.push_back(unit("Protoss_Nexus", 1, 15));
-  return s;
-}
+Snapshot skirmish() { return test_util::skirmish(); }
 
 bool legal_target(const model::RegionGraph& g, const SquadOrder& o, bool flyer) {
   if (o.order != model::Order::kMove && o.order != model::Order::kRetreat) return o.target_region == o.region;

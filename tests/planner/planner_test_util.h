@@ -34,4 +34,20 @@ inline UnitObservation unit(const char* type, int count, RegionId r) {
   return u;
 }
 
+/// Terran at the top-left of the 4x4 test grid, Protoss at the bottom-right, a skirmish in
+/// between: Marines and Medics in 1, Vultures in 5 with the Zealots, Wraiths in 0; Dragoons
+/// in 10, a Nexus in 15.
+inline Snapshot skirmish(Frame frame = 1000) {
+  Snapshot s;
+  s.frame = frame;
+  s.squads.push_back(squad(7, {unit("Terran_Marine", 10, 1), unit("Terran_Medic", 2, 1)}));
+  s.squads.push_back(squad(3, {unit("Terran_Vulture", 4, 5)}));
+  s.squads.push_back(squad(9, {unit("Terran_Wraith", 2, 0)}));
+  s.own_buildings.push_back(unit("Terran_Command_Center", 1, 0));
+  s.enemies.push_back(unit("Protoss_Zealot", 4, 5));
+  s.enemies.push_back(unit("Protoss_Dragoon", 3, 10));
+  s.enemies.push_back(unit("Protoss_Nexus", 1, 15));
+  return s;
+}
+
 }  // namespace staralgo::planner::test_util
