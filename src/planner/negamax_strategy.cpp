@@ -21,6 +21,11 @@ struct Settings {
   /// Unset: 720 frames over scripts (measured stronger than static leaves, results.md), the
   /// engine's 0 (static leaves) over orders.
   std::optional<Frame> leaf_playout;
+  /// Over scripts: the opponent's decisions at the root's frame follow its policy (as `blind`)
+  /// while the planner has not yet seen it move a squad in this game, and are searched as
+  /// answers to ours from then on: MCTSCD's passive-opponent model (mctscd_strategy.cpp), so
+  /// the two searches compare over the same model of the opponent.
+  bool blind_while_passive = true;
 };
 
 const ParamSchema<Settings>& schema() {
@@ -35,6 +40,10 @@ const ParamSchema<Settings>& schema() {
     t.number("playout_frames", 0, 86400, "scripted playout before a leaf is valued (auto: 720 over scripts, 0 over orders)",
              [](Settings& x) -> auto& { return x.leaf_playout; });
     t.number("discount", 0.5, 1, "value discount per 10 frames", [](Settings& x) -> auto& { return x.engine.discount_per_10_frames; });
+    t.flag("passive", "scripts: the opponent's decisions at the root's frame follow its policy (as blind=1) until the planner has seen it move a squad in this game",
+           [](Settings& x) -> auto& { return x.blind_while_passive; });
+    t.flag("blind", "the opponent's decisions at the root's frame follow the game's policy (its own script), not its best answer to ours",
+           [](Settings& x) -> auto& { return x.engine.blind_opponent; });
     add_portfolio_keys(t, [](Settings& x) -> auto& { return x.actions; }, [](Settings& x) -> auto& { return x.portfolio; });
     return t;
   }();
@@ -76,9 +85,13 @@ class NegamaxStrategy final : public Strategy {
 // Negamax decides one squad per search, splitting the budget over the squads still to decide.
 class PortfolioNegamaxStrategy final : public Strategy {
  public:
-  PortfolioNegamaxStrategy(const StrategyContext& c, const search::NegamaxParams& p, const model::PortfolioParams& portfolio)
+  PortfolioNegamaxStrategy(const StrategyContext& c, const search::NegamaxParams& p, const model::PortfolioParams& portfolio,
+                           bool blind_while_passive)
       : game_(c.game.model(), c.eval, portfolio), engine_(game_, p), anytime_(p.iterative_deepening),
-        c_infer_(portfolio.infer_opponent) {}
+        c_infer_(portfolio.infer_opponent), blind_(p.blind_opponent), blind_while_passive_(blind_while_passive) {}
+  void observed(const OpponentHistory& history) noexcept override {
+    if (blind_while_passive_) engine_.set_blind_opponent(blind_ || !history.seen_moving);
+  }
   void decide(const model::GameState& root, const SearchBudget& budget, Executor&, Decision& out) noexcept override {
     search::SearchStats total;
     double value = 0;
@@ -110,6 +123,8 @@ class PortfolioNegamaxStrategy final : public Strategy {
   search::Negamax<PortfolioGame> engine_;
   bool anytime_;
   bool c_infer_;
+  bool blind_;  // blind_opponent as configured
+  bool blind_while_passive_;
 };
 
 std::unique_ptr<Strategy> make(const StrategyContext& c) {
@@ -119,7 +134,7 @@ std::unique_ptr<Strategy> make(const StrategyContext& c) {
   p.seed = c.config.seed;
   const bool scripts = st.actions == ActionSpace::kScripts;
   p.playout_frames = st.leaf_playout.value_or(scripts ? Frame{720} : p.playout_frames);
-  if (scripts) return std::make_unique<PortfolioNegamaxStrategy>(c, p, st.portfolio);
+  if (scripts) return std::make_unique<PortfolioNegamaxStrategy>(c, p, st.portfolio, st.blind_while_passive);
   return std::make_unique<NegamaxStrategy>(c.game, p);
 }
 

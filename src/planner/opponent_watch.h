@@ -1,8 +1,8 @@
 // OpponentWatch: what the planner has seen the opponent do over the calls of one game. The
 // searches see one observation at a time; whether the enemy has ever moved a squad is a fact
-// about the game so far, which MCTSCD's passive-opponent model reads (mctscd_strategy.cpp,
-// key `passive`). Kept by the planner, so it survives the strategy being rebuilt when upgrades
-// or production change.
+// about the game so far, which the passive-opponent model of MCTSCD and Negamax over scripts
+// reads (key `passive`; mctscd_strategy.cpp, negamax_strategy.cpp). Kept by the planner, so it
+// survives the strategy being rebuilt when upgrades or production change.
 #pragma once
 
 #include <vector>

@@ -87,9 +87,21 @@ struct Negamax<G>::Impl {
     return discounted_value(game, s, root_frame, p.discount_per_10_frames);
   }
 
+  // blind_opponent: the opponent decides at the root's frame (its policy's move only).
+  bool blind_node(const State& s, Player q) const noexcept {
+    return p.blind_opponent && q == Player::kMin && game.frame(s) == root_frame;
+  }
+
   // The deterministic candidate list of level `l`'s state (mover q).
   void candidates(Level& L, Player q) noexcept {
     game.moves(L.state, q, L.moves);
+    if (blind_node(L.state, q) && game.move_count(L.moves) > 0) {
+      Rng rng(p.seed ^ game.state_hash(L.state));
+      game.sample_policy(L.state, L.moves, rng, L.cand[0]);
+      L.cand_hash[0] = game.move_hash(L.cand[0]);
+      L.n = 1;
+      return;
+    }
     const std::uint64_t total = game.move_count(L.moves);
     const int k = std::min(p.max_children, kMaxChildren);
     L.n = 0;
@@ -135,7 +147,9 @@ struct Negamax<G>::Impl {
     std::uint64_t key = 0;
     int tt_move = -1;
     if (p.use_tt) {
-      key = game.state_hash(s) ^ (static_cast<std::uint64_t>(q) << 62);
+      // A blind node has other children than the same state searched in full (a later
+      // search, whose root is past this frame): its own key.
+      key = game.state_hash(s) ^ (static_cast<std::uint64_t>(q) << 62) ^ (blind_node(s, q) ? 0x5bd1e995u : 0u);
       TtEntry* e = probe(key);
       if (e && e->key == key && e->depth >= 0) {
         tt_move = e->move == 0xFF ? -1 : e->move;
@@ -202,6 +216,11 @@ Negamax<G>::Negamax(const G& game, NegamaxParams params) : game_(&game), params_
 
 template <class G>
 Negamax<G>::~Negamax() = default;
+
+template <class G>
+void Negamax<G>::set_blind_opponent(bool on) noexcept {
+  params_.blind_opponent = on;
+}
 
 template <class G>
 NegamaxResult<G> Negamax<G>::search(const typename G::State& root, const SearchBudget& budget) noexcept {

@@ -120,6 +120,16 @@ TEST(PassiveOpponent, SearchesAsBlindUntilTheEnemyMovesThenAsTheDefault) {
   expect_same(plan_with("mctscd", still), plan_with("mctscd:passive=1", still), "the default");
 }
 
+// Negamax over scripts keeps the same model of the opponent (key `passive`, on).
+TEST(PassiveOpponent, NegamaxSearchesAsBlindUntilTheEnemyMoves) {
+  const Plan blind = plan_with("negamax:blind=1", {skirmish(1000)});
+  const Plan answers = plan_with("negamax:passive=0", {skirmish(1000)});
+  ASSERT_TRUE(blind.value != answers.value || blind.stats.nodes != answers.stats.nodes);
+  expect_same(plan_with("negamax", {skirmish(1000)}), blind, "an enemy never seen moving");
+  const std::vector<Snapshot> calls = {skirmish_dragoons_moving(1000), skirmish(1048)};
+  expect_same(plan_with("negamax", calls), plan_with("negamax:passive=0", calls), "an enemy seen moving before");
+}
+
 TEST(PassiveOpponent, PrepareAndObserveDoNotRecordTheEnemy) {
   // Neither may change a plan: an enemy they saw moving is not remembered by the next plan().
   PlannerConfig cfg;

@@ -18,7 +18,8 @@
 // API boundary throws staralgo::InvalidArgument for bad snapshots or configurations.
 //
 // Memory across calls: a Planner remembers the scripts its last plan gave (plan stability) and
-// whether it has seen the enemy move a squad in this game (MCTSCD's `passive` opponent model).
+// whether it has seen the enemy move a squad in this game (the `passive` opponent model of
+// MCTSCD and Negamax).
 // Use one Planner per game (a snapshot at an earlier frame than the last starts the enemy's
 // history again; the remembered scripts are matched by squad and place as always).
 #pragma once

@@ -21,6 +21,11 @@
 // move index, generation), depth-preferred replacement within the same generation, always
 // replacing older generations.
 //
+// Blind opponent (`blind_opponent`): the opponent's decisions at the root's frame, which the
+// turn-taking tree puts after ours as if it saw them, get one child, its policy's move (drawn
+// with a generator seeded by the state's hash), instead of its best answer; later decisions are
+// searched as usual. The same model as MCTSCD's (mctscd.h); the table keys those nodes apart.
+//
 // Anytime: the clock is read at every node (about 20 ns; a node costs microseconds). A stopped
 // search returns the best root move of the last completed depth, or of the depth in progress
 // once its first (principal) move was searched and a better one found.
@@ -46,6 +51,9 @@ struct NegamaxParams {
   Frame playout_frames = 0;        ///< scripted playout before evaluating a leaf (0: static)
   double discount_per_10_frames = 0.999;
   std::uint64_t seed = 1;
+  /// The opponent's decisions at the root's frame follow the game's policy (one child), not
+  /// its best answer to ours (see the header comment).
+  bool blind_opponent = false;
   /// Throws InvalidArgument naming the bad field.
   void validate() const;
   /// The plain fixed-depth minimax: no pruning, no table, no deepening.
@@ -72,6 +80,8 @@ class Negamax {
   /// Searches within the budget (iterations = a node cap). Never throws.
   NegamaxResult<G> search(const typename G::State& root, const SearchBudget& budget) noexcept;
   const NegamaxParams& params() const noexcept { return params_; }
+  /// blind_opponent for the searches from the next one on (the planner's passive-opponent rule).
+  void set_blind_opponent(bool on) noexcept;
 
  private:
   struct Impl;
