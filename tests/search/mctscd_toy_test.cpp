@@ -332,21 +332,9 @@ TEST(MctscdToy, TreeReuseKeepsTheMatchingSubtree) {
   EXPECT_EQ(other.search(s, SearchBudget::capped(100), ex).stats.reused_nodes, 0u);
 }
 
-
-// A trap: kMax picks 1 (one of the opponent's six replies refutes it: -1; the other five give
-// +1) or 2 (every reply gives 0.2). Minimax: 2. A mean over the opponent's replies flatters 1
+// The trap (two_pick_game.h): minimax picks 2; a mean over the opponent's replies flatters 1
 // until the refutation has nearly all the visits.
-test::TwoPickRules trap_rules() {
-  test::TwoPickRules r;
-  r.options[0] = 2;
-  r.options[1] = 6;
-  r.second = Player::kMin;
-  for (int b = 0; b < 6; ++b) {
-    r.value[0][b] = b == 0 ? -1.0 : 1.0;
-    r.value[1][b] = 0.2;
-  }
-  return r;
-}
+using test::trap_rules;
 
 // The mean of a root child, kMax's view.
 double root_mean(const MctscdResult<test::TwoPickGame>& r, std::uint8_t pick) {
@@ -390,18 +378,11 @@ TEST(MctscdToy, MinimaxBackupsSeeTheRefutationThatMeansAverageAway) {
 }
 
 }  // namespace
-// The trap of the test above, with an opponent whose policy always answers 3 (one of the five
-// replies that lose to pick 1): a habit, not a best answer.
-class HabitTwoPickGame : public test::TwoPickGame {
- public:
-  using test::TwoPickGame::TwoPickGame;
-  void sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept {
-    if (s.picked == 1) out.pick = 3;
-    else sample_uniform(m, rng, out);
-  }
-};
-template class Mctscd<HabitTwoPickGame>;
+// The trap of the test above, with an opponent of habit (two_pick_game.h).
+template class Mctscd<test::HabitTwoPickGame>;
 namespace {
+
+using test::HabitTwoPickGame;
 
 // Both picks are made at frame 0, the root's frame: in the game they would be simultaneous, and
 // the turn-taking tree shows the opponent our pick. A blind opponent (blind_opponent) answers

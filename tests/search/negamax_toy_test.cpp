@@ -94,41 +94,17 @@ TEST(NegamaxToy, TableSavesNodes) {
   EXPECT_GT(ra.stats.tt_hits, 0u);
 }
 
-// Two picks at frame 0, the root's frame: kMax picks 1 or 2, kMin answers among six. Pick 1 is
-// refuted by answer 1 (-1) and wins against the rest (+1); pick 2 is worth 0.2 whatever the
-// answer. This opponent's policy answers 3, a habit rather than its best reply.
-test::TwoPickRules trap() {
-  test::TwoPickRules r;
-  r.options[0] = 2;
-  r.options[1] = 6;
-  r.second = Player::kMin;
-  for (int b = 0; b < 6; ++b) {
-    r.value[0][b] = b == 0 ? -1.0 : 1.0;
-    r.value[1][b] = 0.2;
-  }
-  return r;
-}
-
-class HabitualAnswerGame : public test::TwoPickGame {
- public:
-  using test::TwoPickGame::TwoPickGame;
-  void sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept {
-    if (s.picked == 1) out.pick = 3;
-    else sample_uniform(m, rng, out);
-  }
-};
-
 }  // namespace
-template class Negamax<HabitualAnswerGame>;
+template class Negamax<test::HabitTwoPickGame>;
 namespace {
 
-// Searched in full, the opponent refutes pick 1 and pick 2 is chosen; blind (its root-frame
+// The trap with an opponent of habit (two_pick_game.h). Searched in full, the opponent refutes pick 1 and pick 2 is chosen; blind (its root-frame
 // decision is its policy's move), pick 1 meets the habitual answer and wins. The same engine
 // switched back must not read the blind values from its table.
 TEST(NegamaxToy, ABlindOpponentAnswersTheRootFramesPicksWithItsPolicy) {
-  const HabitualAnswerGame g(trap());
+  const test::HabitTwoPickGame g(test::trap_rules());
   NegamaxParams p = base(4);
-  Negamax<HabitualAnswerGame> nm(g, p);
+  Negamax<test::HabitTwoPickGame> nm(g, p);
   const auto searched = nm.search(test::TwoPickState{}, SearchBudget{});
   ASSERT_TRUE(searched.has_move);
   EXPECT_EQ(searched.move.pick, 2);

@@ -82,4 +82,30 @@ class TwoPickGame {
   TwoPickRules rules_;
 };
 
+// The opponent's trap: kMax picks 1 or 2, kMin answers among six. Pick 1 is refuted by answer 1
+// (-1) and wins against the other five (+1); pick 2 is worth 0.2 whatever the answer. A search
+// that lets kMin answer sees pick 2 as the better (0.2 against -1).
+inline TwoPickRules trap_rules() {
+  TwoPickRules r;
+  r.options[0] = 2;
+  r.options[1] = 6;
+  r.second = Player::kMin;
+  for (int b = 0; b < 6; ++b) {
+    r.value[0][b] = b == 0 ? -1.0 : 1.0;
+    r.value[1][b] = 0.2;
+  }
+  return r;
+}
+
+// The trap with an opponent whose policy always answers 3 (one of the five replies that lose to
+// pick 1): a habit, not a best answer.
+class HabitTwoPickGame : public TwoPickGame {
+ public:
+  using TwoPickGame::TwoPickGame;
+  void sample_policy(const State& s, const Moves& m, Rng& rng, Move& out) const noexcept {
+    if (s.picked == 1) out.pick = 3;
+    else sample_uniform(m, rng, out);
+  }
+};
+
 }  // namespace staralgo::test
