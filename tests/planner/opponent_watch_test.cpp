@@ -12,7 +12,6 @@
 namespace staralgo::planner {
 namespace {
 
-
 model::Group enemy(RegionId region, model::Order order = model::Order::kIdle, bool building = false) {
   model::Group g;
   g.player = Player::kMin;

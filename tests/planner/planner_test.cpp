@@ -24,7 +24,7 @@ using test_util::make_config;
 using test_util::squad;
 using test_util::unit;
 
-Snapshot skirmish() { return test_util::skirmish(); }
+using test_util::skirmish;  // Terran top-left, Protoss bottom-right, a skirmish in between
 
 bool legal_target(const model::RegionGraph& g, const SquadOrder& o, bool flyer) {
   if (o.order != model::Order::kMove && o.order != model::Order::kRetreat) return o.target_region == o.region;

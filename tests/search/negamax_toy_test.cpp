@@ -98,9 +98,10 @@ TEST(NegamaxToy, TableSavesNodes) {
 template class Negamax<test::HabitTwoPickGame>;
 namespace {
 
-// The trap with an opponent of habit (two_pick_game.h). Searched in full, the opponent refutes pick 1 and pick 2 is chosen; blind (its root-frame
-// decision is its policy's move), pick 1 meets the habitual answer and wins. The same engine
-// switched back must not read the blind values from its table.
+// The trap with an opponent of habit (two_pick_game.h). Searched in full, the opponent refutes
+// pick 1 and pick 2 is chosen; blind (its root-frame decision is its policy's move), pick 1
+// meets the habitual answer and wins. The same engine switched back must not read the blind
+// values from its table.
 TEST(NegamaxToy, ABlindOpponentAnswersTheRootFramesPicksWithItsPolicy) {
   const test::HabitTwoPickGame g(test::trap_rules());
   NegamaxParams p = base(4);
