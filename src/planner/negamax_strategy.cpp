@@ -17,7 +17,16 @@ using model::PortfolioGame;
 struct Settings {
   search::NegamaxParams engine;  // seed comes from the PlannerConfig
   ActionSpace actions = ActionSpace::kScripts;
-  model::PortfolioParams portfolio;
+  /// Over scripts a squad no search has chosen a plan for gathers with the army, as MCTSCD's
+  /// does (the engine's default is hold). With the search's candidates ordered the script a
+  /// squad follows first, a tie keeps that plan, so where no playout reaches a fight within
+  /// the horizon the army gathers and then strikes instead of holding for the whole game:
+  /// against hold on the 22 sc1 grids 0.739 against 0.568 (docs/results.md, 2026-12-25).
+  model::PortfolioParams portfolio = [] {
+    model::PortfolioParams p;
+    p.default_script = model::Script::kGather;
+    return p;
+  }();
   /// Unset: 720 frames over scripts (measured stronger than static leaves, results.md), the
   /// engine's 0 (static leaves) over orders.
   std::optional<Frame> leaf_playout;

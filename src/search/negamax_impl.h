@@ -106,10 +106,16 @@ struct Negamax<G>::Impl {
     const int k = std::min(p.max_children, kMaxChildren);
     L.n = 0;
     if (total <= static_cast<std::uint64_t>(k)) {
-      for (std::uint64_t i = 0; i < total; ++i) {
+      // The most probable move first (for a squad, the script it follows): a tie goes to the
+      // first candidate searched, so where no option is better the plan is kept rather than
+      // switched to whichever option happens to come first.
+      game.most_probable(L.state, L.moves, L.cand[0]);
+      L.cand_hash[0] = game.move_hash(L.cand[0]);
+      L.n = 1;
+      for (std::uint64_t i = 0; i < total && L.n < kMaxChildren; ++i) {
         game.decode(L.moves, i, L.cand[L.n]);
         L.cand_hash[L.n] = game.move_hash(L.cand[L.n]);
-        ++L.n;
+        if (L.cand_hash[L.n] != L.cand_hash[0]) ++L.n;
       }
       return;
     }

@@ -771,6 +771,29 @@ TEST(PlannerDefaultScript, GatherBringsASplitArmyTogetherHoldLeavesItToChance) {
   EXPECT_THROW(Planner(test::line_graph(10), bad), InvalidArgument);
 }
 
+// Negamax over scripts has gather as its default plan too, and keeps it where no option is
+// valued higher (a tie goes to the script a squad follows): the split army comes together in
+// every seed. With hold as the default plan it stays apart (a tie keeps hold).
+TEST(PlannerDefaultScript, NegamaxKeepsGatherWhereNoOptionIsBetter) {
+  // The split army against its mirror image out of reach of any playout (27 regions away):
+  // the material is even, so every option is worth 0 (and the time discount changes no 0).
+  Snapshot s = split_army();
+  s.enemies = {unit("Terran_Command_Center", 1, 29), unit("Terran_Marine", 12, 29)};
+  auto joins = [&](const std::string& algorithm) {
+    return count_over_seeds(test::line_graph(30), s, algorithm, [&](const Plan& plan, std::uint64_t seed) {
+      bool closes_in = false;
+      for (const SquadOrder& o : plan.orders) {
+        closes_in |= o.order == model::Order::kMove && o.target_region == 1;
+        if (algorithm == "negamax") EXPECT_EQ(o.script, "gather") << "seed " << seed;
+      }
+      EXPECT_DOUBLE_EQ(plan.value, 0.0) << algorithm << " seed " << seed;  // every option ties
+      return static_cast<int>(closes_in);
+    });
+  };
+  EXPECT_EQ(joins("negamax"), 8);
+  EXPECT_EQ(joins("negamax:default=hold"), 0);
+}
+
 // Two squads, each beside an undefended Pylon; plan stability keeps the large squad's hold
 // whatever the search prefers (a margin of 2: never overturned; line_stability off, as the
 // margin would hold the later squad too). With kept_line the small squad takes the tree's

@@ -121,5 +121,46 @@ TEST(NegamaxToy, ABlindOpponentAnswersTheRootFramesPicksWithItsPolicy) {
   EXPECT_NEAR(again.value, 0.2, 1e-6);  // read back from the table, which keeps floats
 }
 
+// A two-pick game whose most probable first pick (for a squad: the script it follows) is not
+// the first one listed.
+class IncumbentTwoPickGame : public test::TwoPickGame {
+ public:
+  IncumbentTwoPickGame(const test::TwoPickRules& rules, std::uint8_t incumbent) : TwoPickGame(rules), incumbent_(incumbent) {}
+  void most_probable(const State& s, const Moves&, Move& out) const noexcept { out.pick = s.picked == 0 ? incumbent_ : 1; }
+
+ private:
+  std::uint8_t incumbent_;
+};
+
+// Where every pick is worth the same (no playout reaches a fight), the plan in force stays:
+// the tie goes to the most probable pick, not to whichever comes first in the list. A better
+// pick still wins.
+TEST(NegamaxToy, ATieKeepsTheMostProbablePickAndABetterPickStillWins) {
+  test::TwoPickRules r;
+  r.options[0] = 4;
+  r.options[1] = 2;
+  r.second = Player::kMin;
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 2; ++b) r.value[a][b] = 0.25;
+  for (std::uint8_t incumbent = 1; incumbent <= 4; ++incumbent) {
+    const IncumbentTwoPickGame g(r, incumbent);
+    for (bool tt : {true, false}) {
+      NegamaxParams p = base(4);
+      p.use_tt = tt;
+      Negamax<IncumbentTwoPickGame> nm(g, p);
+      const auto tie = nm.search(test::TwoPickState{}, SearchBudget{});
+      ASSERT_TRUE(tie.has_move);
+      EXPECT_EQ(tie.move.pick, incumbent) << "tt " << tt;
+      EXPECT_DOUBLE_EQ(tie.value, 0.25);
+    }
+  }
+  r.value[1][0] = r.value[1][1] = 0.5;  // pick 2 is better whatever the answer
+  const IncumbentTwoPickGame g(r, 4);
+  Negamax<IncumbentTwoPickGame> nm(g, base(4));
+  const auto better = nm.search(test::TwoPickState{}, SearchBudget{});
+  EXPECT_EQ(better.move.pick, 2);
+  EXPECT_DOUBLE_EQ(better.value, 0.5);
+}
+
 }  // namespace
 }  // namespace staralgo::search
