@@ -38,7 +38,7 @@ void PortfolioGame::moves(const State& s, Player p, Moves& out) const noexcept {
 
 int PortfolioGame::option_of(const Moves& m, Script script) noexcept {
   if (script == Script::kNone) return -1;
-  const auto bit = static_cast<std::uint8_t>(1u << static_cast<int>(script));
+  const auto bit = static_cast<ScriptMask>(1u << static_cast<int>(script));
   for (int o = 0; o < m.n; ++o)
     if (m.option[o].scripts & bit) return o;
   return -1;

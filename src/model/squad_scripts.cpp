@@ -15,7 +15,7 @@ namespace staralgo::model {
 
 namespace {
 
-constexpr const char* kScriptNames[kScriptCount] = {"none", "hold", "advance", "fall-back", "gather", "raid", "defend", "engage"};
+constexpr const char* kScriptNames[kScriptCount] = {"none", "hold", "advance", "fall-back", "gather", "raid", "defend", "engage", "weakest"};
 
 bool moving(const Group& g) noexcept { return g.order == Order::kMove || g.order == Order::kRetreat; }
 
@@ -289,6 +289,33 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
       return nearest([&](int k) { return hurtable(k) && ratio_of(k) >= params_.raid_margin; });
     case Script::kDefend:
       return nearest([&](int k) { return (sit.flags[k] & Situation::kOwnBuilding) && (sit.flags[k] & Situation::kEnemy); });
+    case Script::kWeakest: {
+      // The reachable enemy region the squad beats by the widest margin (its strength over the
+      // defenders', the friends standing there on its side), at least raid_margin: a bare base
+      // far away before a defended one near. Ties go to the nearer region, then the lower id.
+      int best = -1;
+      auto consider = [&](int k) {
+        if (!hurtable(k)) return;
+        const double r = ratio_of(k);
+        if (!(r >= params_.raid_margin)) return;
+        if (best < 0 || r > sit.ratio[best]) best = k;
+      };
+      if (sit.n_by_distance >= 0) {
+        for (int i = 0; i < sit.n_by_distance; ++i) consider(sit.by_distance[i]);
+      } else {
+        // Without the distance order: by (distance, region id), the order by_distance gives.
+        int order[kMaxGroups];
+        int n = 0;
+        for (int k = 0; k < sit.n; ++k)
+          if (from_here[sit.region[k]] < kUnreachable) order[n++] = k;
+        std::sort(order, order + n, [&](int a, int b) {
+          const float da = from_here[sit.region[a]], db = from_here[sit.region[b]];
+          return da != db ? da < db : sit.region[a] < sit.region[b];
+        });
+        for (int i = 0; i < n; ++i) consider(order[i]);
+      }
+      return best < 0 ? kNoRegion : sit.region[best];
+    }
     case Script::kEngage: {
       const RegionId target = nearest(hurtable);
       if (target == kNoRegion) return kNoRegion;
@@ -402,7 +429,7 @@ bool ScriptPortfolio::option_for(const GameState& s, const Squad& q, Script scri
     if (script != Script::kHold) contact_from(s, sit, q.members[m], facts);
     actions[m] = member_action(s, q.members[m], fight, goal, facts);
   }
-  out = ScriptOption{script, fight, goal, static_cast<std::uint8_t>(1u << sc)};
+  out = ScriptOption{script, fight, goal, static_cast<ScriptMask>(1u << sc)};
   return true;
 }
 
@@ -434,7 +461,7 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
     for (int k = 0; k < n_seen && repeat < 0 && merge_goals; ++k)
       if (seen_goal[k] == goal && seen_fight[k] == fight) repeat = seen_option[k];
     if (repeat >= 0) {
-      out[repeat].scripts |= static_cast<std::uint8_t>(1u << sc);
+      out[repeat].scripts |= static_cast<ScriptMask>(1u << sc);
       continue;
     }
     Action* mine = actions + n * q.n;
@@ -449,10 +476,10 @@ int ScriptPortfolio::options(const GameState& s, const Squad& q, ScriptOption* o
     }
     seen_goal[n_seen] = goal, seen_fight[n_seen] = fight, seen_option[n_seen++] = same >= 0 ? same : n;
     if (same >= 0) {
-      out[same].scripts |= static_cast<std::uint8_t>(1u << sc);
+      out[same].scripts |= static_cast<ScriptMask>(1u << sc);
       continue;
     }
-    out[n] = ScriptOption{static_cast<Script>(sc), fight, goal, static_cast<std::uint8_t>(1u << sc)};
+    out[n] = ScriptOption{static_cast<Script>(sc), fight, goal, static_cast<ScriptMask>(1u << sc)};
     ++n;
   }
   return n;

@@ -8,7 +8,7 @@
 namespace staralgo::planner {
 
 /// What the searches choose between. kScripts: one squad script per squad (hold, advance,
-/// fall back, gather, raid, defend, engage; model/squad_scripts.h), playouts driven by scripts on
+/// fall back, gather, raid, defend, engage, weakest; model/squad_scripts.h), playouts driven by scripts on
 /// both sides. kOrders: the original abstraction, one order per group, with the learned prior.
 enum class ActionSpace : std::uint8_t { kScripts, kOrders };
 
@@ -30,8 +30,8 @@ void add_portfolio_keys(ParamSchema<S>& schema, ActionsField actions, PortfolioF
       list.default_value += list.choices[sc - 1];
     }
   schema.custom(std::move(list), [portfolio](S& s, const SpecSetting& v) {
-    std::uint8_t mask = 0;
-    for (int m : v.members) mask = static_cast<std::uint8_t>(mask | (1u << (m + 1)));
+    model::ScriptMask mask = 0;
+    for (int m : v.members) mask = static_cast<model::ScriptMask>(mask | (1u << (m + 1)));
     portfolio(s).scripts.enabled = mask;
   });
   schema.number("keep", 0, 1, "playouts: probability that one of our squads keeps its script at a decision",

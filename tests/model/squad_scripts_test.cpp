@@ -116,7 +116,7 @@ TEST(SquadScripts, UnmergedEveryScriptWithAGoalIsAnOptionOfItsOwn) {
   const int nm = merged_p.options(s, q, merged, merged_acts);
   const int ne = unmerged_p.options(s, q, each, each_acts);
   ASSERT_EQ(nm, 2);
-  std::uint8_t covered = 0;
+  ScriptMask covered = 0;
   for (int o = 0; o < nm; ++o) covered |= merged[o].scripts;
   ASSERT_EQ(ne, std::popcount(covered));  // the scripts with a goal here, one option each
   EXPECT_GT(ne, nm);
@@ -145,6 +145,7 @@ TEST(SquadScripts, AllOptionsAgreeWithEachScriptAskedAlone) {
   ModelFixture f;
   ScriptParams unmerged;
   unmerged.merge = ScriptParams::Merge::kNone;
+  unmerged.enabled = kAllScripts;  // weakest too (off by default)
   const ScriptPortfolio p(*f.fm, unmerged);
   const char* types[] = {"Terran_Marine",   "Terran_Vulture", "Terran_Wraith",       "Terran_Bunker",       "Terran_Command_Center",
                          "Zerg_Zergling",   "Zerg_Mutalisk",  "Zerg_Sunken_Colony",  "Zerg_Hatchery",       "Zerg_Overlord",
@@ -166,7 +167,7 @@ TEST(SquadScripts, AllOptionsAgreeWithEachScriptAskedAlone) {
       ScriptOption each[kScriptCount];
       Action acts[kScriptCount * kMaxGroups];
       const int n = p.options(s, q, each, acts);
-      std::uint8_t covered = 0;
+      ScriptMask covered = 0;
       for (int o = 0; o < n; ++o) covered |= each[o].scripts;
       for (int sc = 1; sc < kScriptCount; ++sc) {
         ScriptOption one;
@@ -183,6 +184,51 @@ TEST(SquadScripts, AllOptionsAgreeWithEachScriptAskedAlone) {
     }
   }
   EXPECT_GT(compared, 1000);
+}
+
+// weakest strikes the region the squad beats by the widest margin, raid the nearest it beats:
+// with a few Zerglings two borders away and a bare Hatchery far off, raid goes for the
+// Zerglings, weakest for the Hatchery. Off unless enabled.
+TEST(SquadScripts, WeakestStrikesTheRegionItBeatsByTheWidestMargin) {
+  ModelFixture f;
+  GameState s;
+  f.add(s, Player::kMax, "Terran_Command_Center", 1, 0);
+  f.add(s, Player::kMax, "Terran_Marine", 12, 0);
+  f.add(s, Player::kMin, "Zerg_Zergling", 3, 2);
+  f.add(s, Player::kMin, "Zerg_Hatchery", 1, 15);
+  f.add(s, Player::kMin, "Zerg_Zergling", 30, 5);  // not beaten: neither strikes here
+  f.fm->normalize_root(s);
+  ScriptParams all;
+  all.enabled = kAllScripts;
+  all.merge = ScriptParams::Merge::kNone;
+  const ScriptPortfolio p(*f.fm, all);
+  Squad q;
+  p.next_squad(s, Player::kMax, q);
+  ASSERT_GT(q.n, 0);
+  ScriptOption raid, weakest;
+  Action acts[kMaxGroups];
+  ASSERT_TRUE(p.option_for(s, q, Script::kRaid, raid, acts));
+  ASSERT_TRUE(p.option_for(s, q, Script::kWeakest, weakest, acts));
+  EXPECT_EQ(raid.goal, 2);
+  EXPECT_EQ(weakest.goal, 15);
+  EXPECT_TRUE(weakest.fight);
+  ASSERT_EQ(acts[0].order, Order::kMove);
+  EXPECT_LT(f.graph.ground_distance(acts[0].target, 15), f.graph.ground_distance(0, 15));
+  // Nothing it beats: no goal.
+  GameState strong = s;
+  f.add(strong, Player::kMin, "Zerg_Sunken_Colony", 6, 15);
+  f.add(strong, Player::kMin, "Zerg_Zergling", 20, 2);
+  f.fm->normalize_root(strong);
+  Squad q2;
+  p.next_squad(strong, Player::kMax, q2);
+  EXPECT_FALSE(p.option_for(strong, q2, Script::kWeakest, weakest, acts));
+  // Not offered by default.
+  const ScriptPortfolio dflt(*f.fm);
+  ScriptOption opts[kScriptCount];
+  Action all_acts[kScriptCount * kMaxGroups];
+  const int n = dflt.options(s, q, opts, all_acts);
+  for (int o = 0; o < n; ++o) EXPECT_FALSE(opts[o].scripts >> static_cast<int>(Script::kWeakest) & 1);
+  EXPECT_FALSE(dflt.option_for(s, q, Script::kWeakest, weakest, acts));
 }
 
 TEST(SquadScripts, MergedByGoalScriptsWithOneFirstStepStayApart) {

@@ -784,7 +784,9 @@ TEST(PlannerDefaultScript, NegamaxKeepsGatherWhereNoOptionIsBetter) {
       bool closes_in = false;
       for (const SquadOrder& o : plan.orders) {
         closes_in |= o.order == model::Order::kMove && o.target_region == 1;
-        if (algorithm == "negamax") EXPECT_EQ(o.script, "gather") << "seed " << seed;
+        if (algorithm == "negamax") {
+          EXPECT_EQ(o.script, "gather") << "seed " << seed;
+        }
       }
       EXPECT_DOUBLE_EQ(plan.value, 0.0) << algorithm << " seed " << seed;  // every option ties
       return static_cast<int>(closes_in);

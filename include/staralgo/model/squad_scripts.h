@@ -18,6 +18,8 @@
 //   defend    go to the nearest own base region that enemies are in.
 //   engage    advance if the squad (with the friends there) wins the fight it heads for, else
 //             fall back (the simulate-then-retreat rule, with a Lanchester estimate).
+//   weakest   go to the reachable enemy region the squad beats by the widest margin (at least
+//             raid's); off unless enabled (kDefaultScripts leaves it out).
 // Options that give every member the same actions are merged (a squad in contact has at most
 // two: fight or leave); the option keeps the set of scripts it stands for.
 //
@@ -30,13 +32,18 @@
 
 namespace staralgo::model {
 
-enum class Script : std::uint8_t { kNone = 0, kHold, kAdvance, kFallBack, kGather, kRaid, kDefend, kEngage };
-inline constexpr int kScriptCount = 8;  ///< including kNone
+enum class Script : std::uint8_t { kNone = 0, kHold, kAdvance, kFallBack, kGather, kRaid, kDefend, kEngage, kWeakest };
+inline constexpr int kScriptCount = 9;  ///< including kNone
+/// A set of scripts: bit s stands for script s.
+using ScriptMask = std::uint16_t;
 const char* to_string(Script s) noexcept;
 /// Parses a script name (as to_string gives it); kNone when unknown.
 Script script_from_string(const char* name) noexcept;
 /// Every script but kNone.
-inline constexpr std::uint8_t kAllScripts = 0xFE;
+inline constexpr ScriptMask kAllScripts = 0x1FE;
+/// The scripts offered unless a caller chooses: all but weakest (measured, not kept;
+/// docs/results.md).
+inline constexpr ScriptMask kDefaultScripts = 0xFE;
 
 /// The ready groups of one player in one region and movement class.
 struct Squad {
@@ -52,13 +59,13 @@ struct ScriptOption {
   Script script = Script::kHold;  ///< the first script (in enum order) that gives this option
   bool fight = true;              ///< in contact: Attack (true) or Retreat (false)
   RegionId goal = kNoRegion;
-  std::uint8_t scripts = 0;       ///< bit s set: script s gives this option
+  ScriptMask scripts = 0;         ///< bit s set: script s gives this option
   friend bool operator==(const ScriptOption&, const ScriptOption&) = default;
 };
 
 struct ScriptParams {
-  std::uint8_t enabled = kAllScripts;  ///< bit s: script s is offered (hold always is)
-  /// raid: the squad's Lanchester strength must exceed the defenders' by this factor.
+  ScriptMask enabled = kDefaultScripts;  ///< bit s: script s is offered (hold always is)
+  /// raid and weakest: the squad's Lanchester strength must exceed the defenders' by this factor.
   double raid_margin = 1.5;
   /// engage: attack when the strength ratio is at least this.
   double engage_margin = 1.0;
