@@ -300,20 +300,8 @@ RegionId ScriptPortfolio::goal_of(Script sc, const GameState& s, const Squad& q,
         if (!(r >= params_.raid_margin)) return;
         if (best < 0 || r > sit.ratio[best]) best = k;
       };
-      if (sit.n_by_distance >= 0) {
-        for (int i = 0; i < sit.n_by_distance; ++i) consider(sit.by_distance[i]);
-      } else {
-        // Without the distance order: by (distance, region id), the order by_distance gives.
-        int order[kMaxGroups];
-        int n = 0;
-        for (int k = 0; k < sit.n; ++k)
-          if (from_here[sit.region[k]] < kUnreachable) order[n++] = k;
-        std::sort(order, order + n, [&](int a, int b) {
-          const float da = from_here[sit.region[a]], db = from_here[sit.region[b]];
-          return da != db ? da < db : sit.region[a] < sit.region[b];
-        });
-        for (int i = 0; i < n; ++i) consider(order[i]);
-      }
+      // Both callers build the distance order for this script (option_for does it for weakest).
+      for (int i = 0; i < sit.n_by_distance; ++i) consider(sit.by_distance[i]);
       return best < 0 ? kNoRegion : sit.region[best];
     }
     case Script::kEngage: {
@@ -421,6 +409,8 @@ bool ScriptPortfolio::option_for(const GameState& s, const Squad& q, Script scri
   // Holding needs no map of the regions (it is the commonest decision of a playout).
   Situation sit;
   if (script != Script::kHold) situation(s, q.player, sit);
+  // weakest ranks every region it beats, nearer first on a tie: it reads the distance order.
+  if (script == Script::kWeakest) sit.order_by_distance(model_->graph().distances_from(q.flyer, q.region));
   bool fight = true;
   const RegionId goal = goal_of(script, s, q, sit, fight);
   if (goal == kNoRegion) return false;

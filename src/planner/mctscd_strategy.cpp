@@ -23,8 +23,9 @@ struct Settings {
   search::MctscdParams engine;   // threads and seed come from the PlannerConfig
   ActionSpace actions = ActionSpace::kScripts;
   /// Over scripts a squad no search has chosen a plan for gathers with the army (Negamax's too
-  /// since 2026-12-25; the engine's default is hold): against hold 0.763 over 396 games against 0.727, 8 losses
-  /// against 21; against Negamax 0.596 against 0.587 (docs/results.md, 2026-12-18, night).
+  /// since 2026-12-25; the engine's default is hold): against hold 0.763 over 396 games against
+  /// 0.727, 8 losses against 21; against Negamax 0.596 against 0.587 (docs/results.md,
+  /// 2026-12-18, night).
   model::PortfolioParams portfolio = [] {
     model::PortfolioParams p;
     p.default_script = model::Script::kGather;
